@@ -30,7 +30,7 @@ namespace {
 struct StudyArgs {
   std::string study_file, out = "study.csv", shard;
   int jobs = 1;
-  bool columns = false, dry_run = false, no_presolve = false, optimal_probes = false;
+  bool columns = false, dry_run = false, no_presolve = false, optimal_probes = false, no_evaluate = false;
   std::vector<std::string> objects;
   std::vector<double> initial_view;
   // Study keys given as text, parsed like the study file's values.
@@ -100,6 +100,10 @@ nlohmann::json flags_to_json(const StudyArgs& a, std::set<std::string>& given) {
   if (a.no_presolve) {
     j["presolve"] = false;
     mark("presolve");
+  }
+  if (a.no_evaluate) {
+    j["evaluate"] = false;
+    mark("evaluate");
   }
   if (a.optimal_probes) {
     j["optimal_probes"] = true;
@@ -200,6 +204,8 @@ void add_study_command(CLI::App& app, CommandContext& context) {
       ->expected(3);
   cmd->add_flag("--no-presolve", a->no_presolve, "solve without presolve");
   cmd->add_flag("--optimal-probes", a->optimal_probes, "solve every beta probe to optimality");
+  cmd->add_flag("--no-evaluate", a->no_evaluate,
+                "skip the coverage proxies of mesh plans on their true mesh (eval_* columns)");
   cmd->add_option("-j,--jobs", a->jobs, "runs in parallel (threads)")->capture_default_str();
   cmd->add_option("--shard", a->shard,
                   "run shard K/N only: the (object, alpha) groups with group % N == K-1");

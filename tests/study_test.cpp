@@ -237,6 +237,46 @@ TEST(StudyRun, SchemaHeaderRowsAndCheckerVerdicts) {
   EXPECT_NE(t.rows[0][t.column("movement_cost_m")], "");
 }
 
+TEST(StudyRun, PlansAreEvaluatedOnTheTrueMeshAlsoWhenPlannedOnADegradedPrior) {
+  const StudySpec spec = spec_from(
+      R"({"objects": ["builtin:default", {"path": "builtin:default", "truth": "builtin:default"},
+                      {"path": "builtin:default", "degrade": "cut:z:0.3"}],
+          "alphas": "2", "solvers": ["exact"], "views": 40, "grid": 30, "time_limit": 20})");
+  const StudyResult result = run_study(spec, StudyRunOptions{});
+  const CsvTable t = parse_csv(csv_text(result.header, result.rows), "study.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  const auto value = [&](std::size_t row, const std::string& column) {
+    return t.rows[row][t.column(column)];
+  };
+  const std::vector<std::string> eval_columns = {
+      "eval_exposed_voxels",      "eval_seen_by_1",      "eval_seen_by_2",         "eval_seen_by_alpha",
+      "eval_widest_baseline_deg", "eval_dispersion_deg", "eval_min_view_spacing_m"};
+  // An explicit truth equal to the object is the default evaluation.
+  for (const auto& c : eval_columns) EXPECT_EQ(value(0, c), value(1, c)) << c;
+  EXPECT_EQ(value(0, "truth"), "self");
+  EXPECT_EQ(value(1, "truth"), "builtin:default");
+  const double seen1 = std::stod(value(0, "eval_seen_by_1"));
+  const double seen2 = std::stod(value(0, "eval_seen_by_2"));
+  EXPECT_GT(seen2, 0.1);  // 4 views of 40 on a 30^3 grid: the paper filter keeps few rows
+  EXPECT_GT(seen1, 0.5);
+  EXPECT_GE(seen1, seen2);
+  EXPECT_LE(seen1, 1.0);
+  EXPECT_EQ(value(0, "eval_seen_by_2"), value(0, "eval_seen_by_alpha"));  // alpha is 2
+  // The degraded prior is a different plan, evaluated against the same, undegraded truth.
+  EXPECT_EQ(value(2, "degrade"), "cut:z:0.3");
+  EXPECT_NE(value(2, "object_name").find("~cut:z:0.3"), std::string::npos);
+  EXPECT_EQ(value(2, "eval_exposed_voxels"), value(0, "eval_exposed_voxels"));
+  EXPECT_GT(std::stoi(value(0, "eval_exposed_voxels")), 100);
+
+  StudySpec off = spec;
+  off.evaluate = false;
+  off.objects.resize(1);
+  const StudyResult plain = run_study(off, StudyRunOptions{});
+  const CsvTable u = parse_csv(csv_text(plain.header, plain.rows), "study.csv");
+  for (const auto& c : eval_columns) EXPECT_EQ(u.rows[0][u.column(c)], "") << c;
+  EXPECT_EQ(u.rows[0][u.column("objective")], value(0, "objective"));
+}
+
 TEST(StudyRun, ShardsMergedEqualTheUnshardedStudyAndMatchedBaselinesUseOursViews) {
   const StudySpec spec = spec_from(
       small_study_json(R"(, "solvers": ["exact"], "planners": ["ours", "random", "pattern"])"));

@@ -1,5 +1,9 @@
 #include "analysis/study/study_runner.hpp"
 
+#include "analysis/capture/capture.hpp"
+#include "analysis/evaluation/coverage_proxies.hpp"
+#include "instances/mesh/degradation.hpp"
+
 #include <algorithm>
 #include <condition_variable>
 #include <exception>
@@ -64,11 +68,15 @@ void check_claims(RunOutcome& out) {
   if (!verdict.ok) out.status = "check-failed";
 }
 
-void run_mesh(const StudySpec& spec, const StudyRun& run, std::optional<std::int32_t> matched_views,
-              const std::atomic<bool>* interrupt, RunOutcome& out) {
+void run_mesh(const StudySpec& spec, const StudyRun& run, const LoadedObject& loaded,
+              std::optional<std::int32_t> matched_views, const std::atomic<bool>* interrupt, RunOutcome& out) {
   const StudyObject& object = spec.objects[run.object];
   PlanOptions o = spec.plan;
   o.mesh = object.path;
+  if (loaded.prior) {
+    o.mesh_data = loaded.prior;
+    o.name = loaded.name;
+  }
   o.mesh_rotation = frame_rotation(object.up, object.front, o.initial_view);
   o.views = spec.views.path;
   o.planner = run.planner;
@@ -96,6 +104,13 @@ void run_mesh(const StudySpec& spec, const StudyRun& run, std::optional<std::int
   out.plan = run_plan(o, interrupt);
   throw_if_interrupted(interrupt);
   take_plan_times(*out.plan, out);
+  if (loaded.truth_voxels) {
+    std::vector<Eigen::Vector3d> positions;
+    for (const auto& v : out.plan->views) positions.push_back(v.position);
+    EvaluationOptions eo;
+    eo.metres_per_unit = o.object_radius_m;
+    out.proxies = evaluate_views_on_voxels(*loaded.truth_voxels, positions, run.alpha.value_or(o.alpha), eo);
+  }
   out.seconds_total = out.plan->seconds;
   if (run.planner != PlannerKind::kOptimized) {
     out.status = "planned";
@@ -184,8 +199,19 @@ std::vector<LoadedObject> load_study_objects(const StudySpec& spec) {
   for (const auto& object : spec.objects) {
     LoadedObject loaded;
     if (object.kind == ObjectKind::kMesh) {
-      (void)load_mesh_source(object.path);  // a bad mesh fails here, before any run
+      const TriangleMesh mesh = load_mesh_source(object.path);  // a bad mesh fails here, before any run
       loaded.name = instance_name_for(object.path);
+      if (!object.degrade.empty()) {
+        loaded.prior = std::make_shared<const TriangleMesh>(degrade_mesh(mesh, object.degrade));
+        loaded.name += "~" + object.degrade;
+      }
+      if (spec.evaluate) {
+        // The truth in the plan's frame: the same rotation, then its own normalization.
+        const TriangleMesh truth = object.truth.empty() ? mesh : load_mesh_source(object.truth);
+        const Eigen::Matrix3d rotation = frame_rotation(object.up, object.front, spec.plan.initial_view);
+        loaded.truth_voxels = std::make_shared<const SurfaceVoxels>(
+            voxelize_surface(mesh_in_plan_frame(truth, rotation), grid_resolution(EvaluationOptions().grid)));
+      }
     } else {
       const Deadline clock;
       loaded.raw = read_instance(object.path);
@@ -213,7 +239,7 @@ RunOutcome run_study_run(const StudySpec& spec, const StudyRun& run, const Loade
   const Deadline clock;
   try {
     if (spec.objects[run.object].kind == ObjectKind::kMesh)
-      run_mesh(spec, run, matched_views, interrupt, out);
+      run_mesh(spec, run, object, matched_views, interrupt, out);
     else
       run_instance(spec, run, object, interrupt, out);
     check_claims(out);

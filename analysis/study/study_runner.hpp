@@ -18,6 +18,11 @@
 // an internal error stops the study and is rethrown. Neither leaves any row behind.
 #pragma once
 
+#include <memory>
+
+#include "instances/mesh/triangle_mesh.hpp"
+#include "instances/voxels/surface_voxels.hpp"
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -37,6 +42,8 @@ namespace osvp {
 struct LoadedObject {
   std::string name;  // the instance's name
   bool has_geometry = true;
+  std::shared_ptr<const TriangleMesh> prior;         // meshes with a degradation: what is planned on
+  std::shared_ptr<const SurfaceVoxels> truth_voxels;  // meshes: the true surface, in the plan frame
   std::optional<Instance> raw;  // instance objects
   double read_seconds = 0;
 };

@@ -9,6 +9,8 @@
 // results when a time limit, not a proof, ended a solve).
 #pragma once
 
+#include "analysis/evaluation/coverage_proxies.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,6 +45,7 @@ struct RunOutcome {
   std::int32_t count = 0;                // baselines: the view count used
   std::string checker;                   // "ok", the checker's problem, "" when nothing to check
   std::optional<double> seconds_instance, seconds_solve, seconds_path, seconds_total;
+  std::optional<CoverageProxies> proxies;  // mesh plans: geometric proxies on the true mesh
 
   // The model and the solution the run's claims are about (nullptr for baselines and failures).
   [[nodiscard]] const Instance* solved_model() const;

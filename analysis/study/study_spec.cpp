@@ -41,7 +41,7 @@ const std::vector<std::string>& study_keys() {
       "view_radius",      "object_radius",   "visibility", "filter",
       "filter_threshold", "initial_view",    "presolve",   "optimal_probes",
       "edge_model",       "obstacle_radius", "pattern",    "instance_filter",
-      "instance_demands"};
+      "instance_demands", "evaluate"};
   return keys;
 }
 
@@ -249,14 +249,19 @@ StudyObject read_object(const SpecReader& r, const nlohmann::json& entry) {
     o.name = entry.get<std::string>();
   } else if (entry.is_object()) {
     for (const auto& [k, v] : entry.items()) {
-      if (k != "path" && k != "up" && k != "front")
-        r.fail("objects", "unknown object key '" + k + "' (path, up, front)");
+      if (k != "path" && k != "up" && k != "front" && k != "truth" && k != "degrade")
+        r.fail("objects", "unknown object key '" + k + "' (path, up, front, truth, degrade)");
       if (!v.is_string()) r.fail("objects", "'" + k + "' must be a string");
     }
     if (!entry.contains("path")) r.fail("objects", "an object entry needs \"path\"");
     o.name = entry["path"].get<std::string>();
     if (entry.contains("up")) o.up = entry["up"].get<std::string>();
     if (entry.contains("front")) o.front = entry["front"].get<std::string>();
+    if (entry.contains("truth")) {
+      const std::string t = entry["truth"].get<std::string>();
+      o.truth = t.rfind("builtin:", 0) == 0 ? t : r.resolve("objects", t);
+    }
+    if (entry.contains("degrade")) o.degrade = entry["degrade"].get<std::string>();
   } else {
     r.fail("objects", "every object must be a path, builtin:NAME or {\"path\": ...}");
   }
@@ -413,6 +418,7 @@ void read_parameters(const SpecReader& r, StudySpec& spec) {
   }
   if (r.has("presolve")) o.presolve = r.boolean("presolve");
   if (r.has("optimal_probes")) o.optimal_probes = r.boolean("optimal_probes");
+  if (r.has("evaluate")) spec.evaluate = r.boolean("evaluate");
   if (r.has("edge_model"))
     o.edge_model = r.choice<EdgeModel>(
         "edge_model", r.string("edge_model"),
@@ -456,6 +462,8 @@ nlohmann::ordered_json study_spec_to_json(const StudySpec& spec) {
     e["path"] = o.name;
     e["up"] = o.up;
     e["front"] = o.front;
+    if (!o.truth.empty()) e["truth"] = o.truth;
+    if (!o.degrade.empty()) e["degrade"] = o.degrade;
     objects.push_back(e);
   }
   j["alphas"] = spec.alphas;
@@ -475,6 +483,7 @@ nlohmann::ordered_json study_spec_to_json(const StudySpec& spec) {
                               ? nlohmann::ordered_json(o.total_time_limit_seconds)
                               : nlohmann::ordered_json("inf");
   j["move_budget"] = spec.move_budget;
+  j["evaluate"] = spec.evaluate;
   j["views"] = spec.views.written;
   j["grid"] = o.grid;
   j["view_radius"] = o.view_radius;

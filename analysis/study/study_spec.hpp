@@ -52,6 +52,10 @@ struct StudyObject {
   ObjectKind kind = ObjectKind::kMesh;
   // Meshes: the frame (study file entries {"path": ..., "up": "+y", "front": "+z"}).
   std::string up = "+z", front;
+  // Meshes: the true mesh the plans are evaluated on (empty: the object itself), and a
+  // degradation applied to the object before planning (instances/mesh/degradation.hpp spec,
+  // empty: none), for plan-from-prior, evaluate-on-truth studies.
+  std::string truth, degrade;
 };
 
 struct StudyPath {
@@ -71,6 +75,7 @@ struct StudySpec {
   bool matched_count = true;      // baselines: the view count of the matching ours run
   std::int32_t count = 0;         // baselines: fixed count when !matched_count
   std::int64_t move_budget = -1;  // local search: moves per solve (< 0: until the time limit)
+  bool evaluate = true;           // coverage proxies of every mesh plan on its true mesh
   // Every other plan parameter (grid, radii, visibility, filter, initial view, time limits,
   // presolve, path model); mesh, views, pattern file, alpha, solver, seed, beta, planner and
   // count are set per run.
