@@ -1,7 +1,8 @@
 // Own exact back end versus CBC on view-planning instances: the paper's beta search (every probe
 // solved to optimality) on the public meshes, alpha 1-7. Every probe of the own search is solved
 // again by CBC on the same formulated model (CBC with its own presolve, ours with osvp's), side by
-// side in one process: status and objective must agree; the geometric-mean time ratio own/CBC is
+// side in one process: where both prove, status and objective must agree (a probe one side ends
+// at the time limit is counted apart, and checked against the other side's proof); the geometric-mean time ratio own/CBC is
 // taken over all probes.
 //
 // Usage: osvp_bench_exact_views [--meshes DIR] [--filter REGEX] [--alphas 1-7] [--time-limit S]
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   const std::regex pattern(filter);
   std::printf("| mesh | alpha | probes | beta | views | own s | cbc s | own/cbc | agree |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
   std::vector<double> ratios;
-  int probes = 0, disagreements = 0, cbc_unknown = 0;
+  int probes = 0, disagreements = 0, cbc_unknown = 0, own_unknown = 0;
   std::vector<std::string> probe_lines;
   for (const auto& mesh : bench::mesh_table(cache)) {
     if (!std::regex_search(mesh.name, pattern)) continue;
@@ -56,17 +57,35 @@ int main(int argc, char** argv) {
       CbcBackend cbc;
       const BetaSearchResult search = search_beta(raw, f, own, so, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = true});
       double own_total = 0, cbc_total = 0;
-      bool agree = true;
+      bool agree = true, unproved = false;
       for (const BetaProbe& p : search.probes) {
         FormulationOptions fp = f;
         fp.beta = p.beta;
         const Instance model = formulate(raw, fp).model;
         Solution c;
         const double tc = bench::seconds_of([&] { c = solve_checked(cbc, model, so); });
-        const bool same_status = c.status == p.status;
-        const bool same_objective = !has_solution(p.status) || c.objective == p.objective;
-        if (c.status == SolveStatus::kUnknown || c.status == SolveStatus::kFeasible) ++cbc_unknown;
-        if (!same_status || !same_objective) {
+        // Only two proofs can contradict each other; a probe that one side ended at the time
+        // limit is counted apart, and still contradicts the other side's proof if its incumbent
+        // beats a proved optimum or exists where infeasibility was proved.
+        const auto proved = [](SolveStatus s) { return s == SolveStatus::kOptimal || s == SolveStatus::kInfeasible; };
+        const auto refutes = [](const Solution& incumbent, SolveStatus proof, double optimum) {
+          return has_solution(incumbent.status) &&
+                 (proof == SolveStatus::kInfeasible || (proof == SolveStatus::kOptimal && incumbent.objective < optimum));
+        };
+        Solution own_result;
+        own_result.status = p.status;
+        own_result.objective = p.objective;
+        bool contradiction = false;
+        if (proved(c.status) && proved(p.status)) {
+          contradiction = c.status != p.status || (has_solution(p.status) && c.objective != p.objective);
+        } else {
+          unproved = true;
+          if (!proved(c.status)) ++cbc_unknown;
+          if (!proved(p.status)) ++own_unknown;
+          contradiction = (proved(p.status) && refutes(c, p.status, p.objective)) ||
+                          (proved(c.status) && refutes(own_result, c.status, c.objective));
+        }
+        if (contradiction) {
           agree = false;
           ++disagreements;
         }
@@ -84,7 +103,7 @@ int main(int argc, char** argv) {
       }
       std::printf("| %s | %d | %zu | %.1f | %zu | %.3f | %.3f | %.3f | %s |\n", mesh.name.c_str(), alpha, search.probes.size(),
                   search.beta, search.solution.columns.size(), own_total, cbc_total, own_total / std::max(cbc_total, 1e-9),
-                  agree ? "yes" : "NO");
+                  !agree ? "NO" : unproved ? "yes (unproved probes)" : "yes");
       std::fflush(stdout);
     }
   }
@@ -92,7 +111,7 @@ int main(int argc, char** argv) {
     std::printf("\n| mesh | alpha | beta | own | cbc | own s | cbc s |\n|---|---:|---:|---|---|---:|---:|\n");
     for (const auto& l : probe_lines) std::printf("%s\n", l.c_str());
   }
-  std::printf("\n%d probes, %d disagreements, %d CBC probes without proof; geometric-mean time ratio own/CBC over "
-              "probes: %.3f (per-probe floor 0.1 ms, time limit %.0f s)\n",
-              probes, disagreements, cbc_unknown, bench::geometric_mean(ratios), time_limit);
+  std::printf("\n%d probes, %d disagreements, %d CBC and %d own probes without proof; geometric-mean time ratio "
+              "own/CBC over probes: %.3f (per-probe floor 0.1 ms, time limit %.0f s)\n",
+              probes, disagreements, cbc_unknown, own_unknown, bench::geometric_mean(ratios), time_limit);
 }

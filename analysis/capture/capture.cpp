@@ -29,14 +29,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // The plan's JSON with the intrinsics of another image size; every other key is kept.
 std::string rescaled_transforms_text(const std::string& text, const CameraIntrinsics& camera) {
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
-  j["w"] = camera.width;
-  j["h"] = camera.height;
-  j["fl_x"] = camera.fx;
-  j["fl_y"] = camera.fy;
-  j["cx"] = camera.cx;
-  j["cy"] = camera.cy;
-  j["camera_angle_x"] = 2 * std::atan(camera.width / (2 * camera.fx));
-  j["camera_angle_y"] = 2 * std::atan(camera.height / (2 * camera.fy));
+  set_transforms_intrinsics(j, camera);
   return j.dump(2) + "\n";
 }
 

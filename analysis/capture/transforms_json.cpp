@@ -208,9 +208,7 @@ TransformsFrame make_frame(const CameraPose& pose, std::int32_t view, std::int32
   return frame;
 }
 
-nlohmann::ordered_json transforms_to_json(const TransformsJson& t) {
-  const CameraIntrinsics& c = t.camera;
-  OrderedJson j;
+void set_transforms_intrinsics(nlohmann::ordered_json& j, const CameraIntrinsics& c) {
   j["camera_model"] = "OPENCV";
   j["w"] = c.width;
   j["h"] = c.height;
@@ -224,6 +222,11 @@ nlohmann::ordered_json transforms_to_json(const TransformsJson& t) {
   j["p2"] = 0;
   j["camera_angle_x"] = 2 * std::atan(c.width / (2 * c.fx));
   j["camera_angle_y"] = 2 * std::atan(c.height / (2 * c.fy));
+}
+
+nlohmann::ordered_json transforms_to_json(const TransformsJson& t) {
+  OrderedJson j;
+  set_transforms_intrinsics(j, t.camera);
   j["aabb_scale"] = t.aabb_scale;
   if (t.osvp) {
     const TransformsOsvp& o = *t.osvp;

@@ -75,6 +75,10 @@ CameraPose pose_from_opengl(const Eigen::Matrix4d& c2w_opengl);
 // at least), the pose converted to OpenGL.
 TransformsFrame make_frame(const CameraPose& pose, std::int32_t view, std::int32_t order);
 
+// The intrinsics keys (camera model, w, h, fl_x, fl_y, cx, cy, zero distortion, camera angles)
+// of `camera`, set in place: also for rescaling a plan's file whose other keys must be kept.
+void set_transforms_intrinsics(nlohmann::ordered_json& j, const CameraIntrinsics& camera);
+
 nlohmann::ordered_json transforms_to_json(const TransformsJson& transforms);
 // `source` names the file in error messages.
 TransformsJson transforms_from_json(const nlohmann::json& json, const std::string& source);
