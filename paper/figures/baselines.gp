@@ -1,7 +1,8 @@
 # Coverage proxies of ours, random and pattern at matched view counts.  gnuplot -e "out='paper/out'" baselines.gp
 data = out.'/data/alpha.dat'
 do for [t in "pngcairo pdfcairo"] {
-  set terminal @t size 9in,3.6in font "Sans,11" enhanced
+  # PNG at 150 pixels per inch (fonts and lines scaled to match), PDF in inches.
+  eval "set terminal ".t." size ".(t eq "pngcairo" ? "1350,540 fontscale 1.6 linewidth 2" : "9in,3.6in")." font \"Sans,11\" enhanced"
   set output out.'/figures/baselines.'.(t eq "pngcairo" ? "png" : "pdf")
   set multiplot layout 1,2
   set grid; set key bottom right; set xlabel "alpha (ours); baselines use the same view count"; set xrange [0.5:7.5]

@@ -1,9 +1,10 @@
 # One object's plan at alpha 6 in 3-D: prior voxels, planned views numbered in visiting order, path.
 #   gnuplot -e "out='paper/out'; object='elephant'" view_configuration.gp
 do for [t in "pngcairo pdfcairo"] {
-  set terminal @t size 6in,5in font "Sans,10" enhanced
+  # PNG at 150 pixels per inch (fonts and lines scaled to match), PDF in inches.
+  eval "set terminal ".t." size ".(t eq "pngcairo" ? "900,750 fontscale 1.6 linewidth 2" : "6in,5in")." font \"Sans,10\" enhanced"
   set output out.'/figures/views_'.object.'.'.(t eq "pngcairo" ? "png" : "pdf")
-  set view 62, 35; set view equal xyz; set xyplane at 0
+  set view 62, 35, 1.7; set view equal xyz; set xyplane at 0
   set xrange [-3.2:3.2]; set yrange [-3.2:3.2]; set zrange [0:3.2]
   unset key; set border 0; unset xtics; unset ytics; unset ztics
   set title object.": planned views (red = start) and path"

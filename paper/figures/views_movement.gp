@@ -2,10 +2,11 @@
 # and the random / pattern baselines at the same view counts.  gnuplot -e "out='paper/out'" views_movement.gp
 data = out.'/data/alpha.dat'
 do for [t in "pngcairo pdfcairo"] {
-  set terminal @t size 9in,3.6in font "Sans,11" enhanced
+  # PNG at 150 pixels per inch (fonts and lines scaled to match), PDF in inches.
+  eval "set terminal ".t." size ".(t eq "pngcairo" ? "1350,540 fontscale 1.6 linewidth 2" : "9in,3.6in")." font \"Sans,11\" enhanced"
   set output out.'/figures/views_movement.'.(t eq "pngcairo" ? "png" : "pdf")
   set multiplot layout 1,2
-  set grid; set key top left; set xlabel "alpha (views required per voxel)"; set xrange [0.5:7.5]
+  set grid; set key below; set xlabel "alpha (views required per voxel)"; set xrange [0.5:7.5]
   set ylabel "planned views"
   plot data u 1:2:3 w yerrorlines lw 2 pt 7 t "osvp (public meshes)", data u 1:4 w linespoints lw 2 pt 5 dt 2 t "paper, Table I"
   set ylabel "movement cost (m)"
