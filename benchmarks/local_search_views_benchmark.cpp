@@ -4,22 +4,85 @@
 // instance in at most 0.1 s.
 //
 // Usage: osvp_bench_local_search_views [--meshes DIR] [--filter REGEX] [--alphas 1-7]
-//                                      [--time-limit 0.1] [--seed 1] [--views FILE] [--no-presolve]
+//                                      [--time-limit 0.1] [--seed 1] [--seeds K] [--views FILE]
+//                                      [--no-presolve] [--dump DIR] [--models DIR]
+//   --seeds K     run seeds seed .. seed+K-1 per instance; the row shows the worst seed (largest
+//                 gap, then the latest time to best) and the counts how many seeds were optimal
+//   --dump DIR    also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
+//                 proved optimum to DIR/optima.tsv, so that --models can rerun without the search
+//   --models DIR  read the models and optima written by --dump instead of building them
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
+#include "instances/formats/instance_io.hpp"
 #include "instances/visibility/instance_builder.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/local_search.hpp"
 
+namespace {
+
+using namespace osvp;
+
+struct ViewModel {
+  std::string mesh;
+  int alpha = 0;
+  double beta = 0;
+  double optimum = 0;
+  Instance model;
+};
+
+struct Tally {
+  int instances = 0, optimal = 0, within = 0, in_time = 0, runs = 0, optimal_runs = 0;
+  double worst_gap = 0;
+};
+
+// Runs the local search on one model for each seed and prints the row of the worst seed.
+void run_model(const ViewModel& vm, double limit, std::uint64_t seed, int seeds, bool presolve,
+               Tally& tally) {
+  double worst_gap = -1, worst_to_best = 0, worst_found = 0, rate = 0;
+  int optimal_seeds = 0;
+  for (int s = 0; s < seeds; ++s) {
+    LocalSearchBackend ls;
+    SolverOptions so;
+    so.time_limit_seconds = limit;
+    so.seed = seed + static_cast<std::uint64_t>(s);
+    const Solution sol = solve_with_presolve_checked(ls, vm.model, so, presolve).solution;
+    const double gap =
+        has_solution(sol.status) ? 100.0 * (sol.objective - vm.optimum) / vm.optimum : 100.0;
+    const double to_best = sol.statistic("seconds_to_best", sol.seconds);
+    optimal_seeds += gap <= 1e-9;
+    rate += sol.statistic("moves_per_second") / seeds;
+    if (gap > worst_gap || (gap == worst_gap && to_best > worst_to_best)) {
+      worst_gap = gap;
+      worst_to_best = to_best;
+      worst_found = sol.objective;
+    }
+  }
+  ++tally.instances;
+  tally.runs += seeds;
+  tally.optimal_runs += optimal_seeds;
+  tally.optimal += worst_gap <= 1e-9;
+  tally.within += worst_gap <= 0.5 + 1e-9;
+  tally.in_time += worst_to_best <= 0.1;
+  tally.worst_gap = std::max(tally.worst_gap, worst_gap);
+  std::printf("| %s | %d | %.1f | %d | %.0f | %.0f | %.2f | %.4f | %d/%d | %.0f |\n",
+              vm.mesh.c_str(), vm.alpha, vm.beta, vm.model.num_rows(), vm.optimum, worst_found,
+              worst_gap, worst_to_best, optimal_seeds, seeds, rate);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace osvp;
-  std::string cache = bench::default_mesh_cache(), filter = ".", views = bench::shared_dir() + "/reference/hemisphere/144.txt";
-  int alpha_lo = 1, alpha_hi = 7;
+  std::string cache = bench::default_mesh_cache(), filter = ".",
+              views = bench::shared_dir() + "/reference/hemisphere/144.txt", dump, models;
+  int alpha_lo = 1, alpha_hi = 7, seeds = 1;
   double limit = 0.1;
   std::uint64_t seed = 1;
   bool presolve = true;
@@ -31,48 +94,64 @@ int main(int argc, char** argv) {
     if (a == "--views") views = next;
     if (a == "--time-limit") limit = std::atof(next);
     if (a == "--seed") seed = std::strtoull(next, nullptr, 10);
+    if (a == "--seeds") seeds = std::max(1, std::atoi(next));
     if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
     if (a == "--no-presolve") presolve = false;
+    if (a == "--dump") dump = next;
+    if (a == "--models") models = next;
   }
   const std::regex pattern(filter);
-  std::printf("| mesh | alpha | beta | rows | optimum | found | gap %% | time to best s | moves/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  int instances = 0, optimal = 0, within = 0, in_time = 0;
-  double worst_gap = 0;
-  for (const auto& mesh : bench::mesh_table(cache)) {
-    if (!std::regex_search(mesh.name, pattern)) continue;
-    InstanceBuildOptions build;
-    build.mesh = mesh.file;
-    build.views = views;
-    const Instance raw = build_visibility_instance(build).instance;
-    for (int alpha = alpha_lo; alpha <= alpha_hi; ++alpha) {
-      FormulationOptions f;
-      f.alpha = alpha;
-      f.row_filter = RowFilter::kPaperCompatible;
-      f.initial_position = Eigen::Vector3d(2.598076211353316, 0.0, 1.5);
-      BranchAndBoundBackend exact;
-      const BetaSearchResult search =
-          search_beta(raw, f, exact, {}, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false});
-      if (!search.found || search.solution.status != SolveStatus::kOptimal) continue;
-      const Instance& model = search.model.model;
-      LocalSearchBackend ls;
-      SolverOptions so;
-      so.time_limit_seconds = limit;
-      so.seed = seed;
-      const Solution s = solve_with_presolve_checked(ls, model, so, presolve).solution;
-      const double opt = search.solution.objective;
-      const double gap = has_solution(s.status) ? 100.0 * (s.objective - opt) / opt : 100.0;
-      const double to_best = s.statistic("seconds_to_best", s.seconds);
-      ++instances;
-      optimal += gap <= 1e-9;
-      within += gap <= 0.5 + 1e-9;
-      in_time += to_best <= 0.1;
-      worst_gap = std::max(worst_gap, gap);
-      std::printf("| %s | %d | %.1f | %d | %.0f | %.0f | %.2f | %.4f | %.0f |\n", mesh.name.c_str(), alpha, search.beta,
-                  model.num_rows(), opt, s.objective, gap, to_best, s.statistic("moves_per_second"));
-      std::fflush(stdout);
+  std::printf(
+      "| mesh | alpha | beta | rows | optimum | found | gap %% | time to best s | optimal seeds | "
+      "moves/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  Tally tally;
+  std::ofstream optima_out;
+  if (!dump.empty()) optima_out.open(dump + "/optima.tsv");
+  if (!models.empty()) {
+    std::ifstream in(models + "/optima.tsv");
+    if (!in) {
+      std::fprintf(stderr, "cannot open %s/optima.tsv\n", models.c_str());
+      return 1;
+    }
+    ViewModel vm;
+    std::string file;
+    while (in >> vm.mesh >> vm.alpha >> vm.beta >> vm.optimum >> file) {
+      if (!std::regex_search(vm.mesh, pattern) || vm.alpha < alpha_lo || vm.alpha > alpha_hi)
+        continue;
+      vm.model = read_instance(models + "/" + file);
+      run_model(vm, limit, seed, seeds, presolve, tally);
+    }
+  } else {
+    for (const auto& mesh : bench::mesh_table(cache)) {
+      if (!std::regex_search(mesh.name, pattern)) continue;
+      InstanceBuildOptions build;
+      build.mesh = mesh.file;
+      build.views = views;
+      const Instance raw = build_visibility_instance(build).instance;
+      for (int alpha = alpha_lo; alpha <= alpha_hi; ++alpha) {
+        FormulationOptions f;
+        f.alpha = alpha;
+        f.row_filter = RowFilter::kPaperCompatible;
+        f.initial_position = Eigen::Vector3d(2.598076211353316, 0.0, 1.5);
+        BranchAndBoundBackend exact;
+        const BetaSearchResult search = search_beta(
+            raw, f, exact, {}, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false});
+        if (!search.found || search.solution.status != SolveStatus::kOptimal) continue;
+        ViewModel vm{mesh.name, alpha, search.beta, search.solution.objective, search.model.model};
+        if (!dump.empty()) {
+          const std::string file = mesh.name + "-a" + std::to_string(alpha) + ".osvp";
+          write_instance(vm.model, dump + "/" + file);
+          optima_out << vm.mesh << '\t' << alpha << '\t' << vm.beta << '\t' << vm.optimum << '\t'
+                     << file << '\n';
+        }
+        run_model(vm, limit, seed, seeds, presolve, tally);
+      }
     }
   }
-  std::printf("\n%d instances: %d optimal, %d within 0.5 %%, worst gap %.2f %%, best found within 0.1 s on %d "
-              "(time limit %.3f s, seed %llu)\n",
-              instances, optimal, within, worst_gap, in_time, limit, static_cast<unsigned long long>(seed));
+  std::printf(
+      "\n%d instances: %d optimal, %d within 0.5 %%, worst gap %.2f %%, best found within 0.1 s "
+      "on %d; %d of %d runs optimal (time limit %.3f s, seeds %llu..%llu)\n",
+      tally.instances, tally.optimal, tally.within, tally.worst_gap, tally.in_time,
+      tally.optimal_runs, tally.runs, limit, static_cast<unsigned long long>(seed),
+      static_cast<unsigned long long>(seed + static_cast<std::uint64_t>(seeds) - 1));
 }

@@ -268,6 +268,20 @@ void CoverState::add_conflict_weight(std::int32_t conflict, std::int64_t delta) 
   }
 }
 
+void CoverState::swap_interactions(ColumnIndex u, ColumnVector<std::int64_t>& interaction) const {
+  const Instance& in = *instance_;
+  interaction.assign(static_cast<std::size_t>(in.num_columns()), 0);
+  for (RowIndex i : in.matrix.rows_of(u)) {
+    if (coverage_[i] != in.demand[i]) continue;
+    const std::int64_t w = weight_[i];
+    for (ColumnIndex v : in.matrix.columns_of(i)) interaction[v] += w;
+  }
+  const std::span<const ColumnIndex> neighbors = conflict_neighbors(u);
+  const std::span<const std::int32_t> ids = conflict_ids(u);
+  for (std::size_t t = 0; t < neighbors.size(); ++t)
+    interaction[neighbors[t]] += conflict_weight_[static_cast<std::size_t>(ids[t])];
+}
+
 void CoverState::clear_removal_changes() {
   for (ColumnIndex j : removal_changes_) removal_changed_[j] = 0;
   removal_changes_.clear();

@@ -104,6 +104,16 @@ class CoverState {
   [[nodiscard]] std::int64_t remove_score(ColumnIndex j) const {
     return conflict_penalty_[j] - loss_[j];
   }
+  // Swaps (deselect the selected column u, select the unselected v, together): their decrease of
+  // penalty() is remove_score(u) + add_score(v) + interaction[v], where this sets, for every
+  // column v (entries of selected v are meaningless),
+  //   interaction[v] = sum of w_i over rows i of both u and v with coverage_i == demand_i
+  //                    + u_e when e = (u, v) is a conflict.
+  // The rows a swap keeps at the same coverage are counted as a loss by remove_score(u) and not
+  // as a gain by add_score(v) exactly when they are exactly covered, and a conflict between u and
+  // v is charged to v although u leaves. O(n + sum of the lengths of u's exactly covered rows +
+  // conflict degree of u): one call prices all swaps out of u.
+  void swap_interactions(ColumnIndex u, ColumnVector<std::int64_t>& interaction) const;
 
   // Configuration checking (see the header comment); the flag is history, not a function of the
   // selection, so check_consistency() cannot verify it.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "instances/base/error.hpp"
@@ -11,9 +12,13 @@
 #include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/indexed_heap.hpp"
+#include "solvers/search_run.hpp"
+#include "solvers/swap_search.hpp"
 
 namespace osvp {
 namespace {
+
+using local_search_detail::SearchRun;
 
 constexpr std::int64_t kClockInterval = 256;  // moves between two looks at the clock
 
@@ -50,30 +55,17 @@ double score_per_cost(std::int64_t score, double cost) {
                    : -std::numeric_limits<double>::infinity();
 }
 
-class WeightedSearch {
+class WeightedSearch : SearchRun {
  public:
   WeightedSearch(const Instance& instance, const LocalSearchOptions& options)
-      : in_(instance),
-        options_(options),
-        clock_(options.time_limit_seconds, options.interrupt),
-        state_(instance),
-        rng_(options.seed),
+      : SearchRun(instance, options),
         timestamp_(static_cast<std::size_t>(instance.num_columns()), 0),
         tabu_until_(static_cast<std::size_t>(instance.num_columns()), -1),
-        fixed_(static_cast<std::size_t>(instance.num_columns()), 0),
-        forbidden_(static_cast<std::size_t>(instance.num_columns()), 0),
-        removals_(instance.num_columns()) {
-    for (ColumnIndex j : in_.fixed_columns) {
-      fixed_[j] = 1;
-      fixed_cost_ += in_.cost[j];
-    }
-    for (ColumnIndex j : in_.fixed_columns)
-      for (ColumnIndex k : state_.conflict_neighbors(j)) forbidden_[k] = 1;
-  }
+        removals_(instance.num_columns()) {}
 
   LocalSearchResult run(std::span<const ColumnIndex> start) {
     begin(start);
-    while (!stopped()) {
+    while (!stopped(kClockInterval)) {
       ++moves_;
       step();
 #ifndef NDEBUG
@@ -94,22 +86,6 @@ class WeightedSearch {
     for (ColumnIndex j : state_.selection())
       if (!fixed_[j]) removals_.insert_or_update(j, removal_key(j));
     state_.clear_removal_changes();
-  }
-
-  // --- stopping -----------------------------------------------------------------------------
-  bool stopped() {
-    if (!stop_reason_.empty()) return true;
-    if (best_ && best_cost_ <= options_.target_objective) return stop("target");
-    if (options_.move_budget >= 0 && moves_ >= options_.move_budget) return stop("move budget");
-    if (moves_ % kClockInterval == 0) {
-      if (clock_.interrupted()) return stop("interrupted");
-      if (clock_.expired()) return stop("time limit");
-    }
-    return false;
-  }
-  bool stop(const std::string& reason) {
-    stop_reason_ = reason;
-    return true;
   }
 
   // --- one move -----------------------------------------------------------------------------
@@ -190,13 +166,7 @@ class WeightedSearch {
   }
 
   // --- candidate choice ---------------------------------------------------------------------
-  // True when a selection containing j could still be cheaper than the best.
-  bool could_fit(ColumnIndex j) const {
-    return !best_ || fixed_cost_ + in_.cost[j] < best_cost_ - tolerance_;
-  }
-  bool fits_now(ColumnIndex j) const {
-    return !best_ || state_.cost() + in_.cost[j] < best_cost_ - tolerance_;
-  }
+  bool fits_now(ColumnIndex j) const { return beats_best(state_.cost() + in_.cost[j]); }
 
   // Best unselected column of row r by add ratio; prefers columns whose configuration changed,
   // then the oldest timestamp.
@@ -308,71 +278,24 @@ class WeightedSearch {
     sync_removals();
   }
 
-  // --- the best selection -------------------------------------------------------------------
-  void record_best() {
-    const double cost = state_.cost();
-    if (best_ && cost >= best_cost_ - tolerance_) return;
-    best_ = true;
-    best_cost_ = cost;
-    tolerance_ = 1e-9 * std::max(1.0, std::abs(cost));
-    best_columns_ = state_.selection();
-    move_of_best_ = moves_;
-    seconds_to_best_ = clock_.elapsed();
-    if (options_.verbosity >= 2)
-      std::fprintf(stderr, "local-search: cost %.10g at move %lld (%.3f s)\n", cost,
-                   static_cast<long long>(moves_), seconds_to_best_);
-  }
-
-  LocalSearchResult result() {
-    LocalSearchResult r;
-    r.feasible = best_;
-    r.moves = moves_;
-    r.flips = flips_;
-    r.seconds = clock_.elapsed();
-    r.stop_reason = stop_reason_;
-    r.start_cost = start_cost_;
-    r.lower_bound = fixed_cost_;
-    if (best_) {
-      r.columns = best_columns_;
-      std::sort(r.columns.begin(), r.columns.end());
-      r.cost = 0;
-      for (ColumnIndex j : r.columns) r.cost += in_.cost[j];
-      r.move_of_best = move_of_best_;
-      r.seconds_to_best = seconds_to_best_;
-      r.proved_optimal = proved_optimal_ || r.cost <= fixed_cost_;
-      if (r.proved_optimal) r.lower_bound = r.cost;
-    } else {
-      r.message = message_.empty() ? "no solution found within the limits" : message_;
-    }
-    return r;
-  }
-
-  const Instance& in_;
-  const LocalSearchOptions& options_;
-  Deadline clock_;
-  CoverState state_;
-  Random rng_;
   ColumnVector<std::int64_t> timestamp_;   // move of the column's last flip
   ColumnVector<std::int64_t> tabu_until_;  // an added column is not removed up to this move
-  ColumnVector<std::uint8_t> fixed_;
-  ColumnVector<std::uint8_t> forbidden_;             // conflicts with a fixed column: never added
   IndexedHeap<RemovalKey, BetterRemoval> removals_;  // selected non-fixed columns
-  double fixed_cost_ = 0.0;
-  std::int64_t moves_ = 0;
-  std::int64_t flips_ = 0;
-  bool best_ = false;
-  double best_cost_ = std::numeric_limits<double>::infinity();
-  double tolerance_ = 0.0;
-  double start_cost_ = std::numeric_limits<double>::infinity();
-  std::vector<ColumnIndex> best_columns_;
-  std::int64_t move_of_best_ = -1;
-  double seconds_to_best_ = 0.0;
-  bool proved_optimal_ = false;
-  std::string stop_reason_;
-  std::string message_;
 };
 
 }  // namespace
+
+bool uses_swap_search(const Instance& instance, LocalSearchMethod method) {
+  switch (method) {
+    case LocalSearchMethod::kRowWeighting:
+      return false;
+    case LocalSearchMethod::kSwap:
+      return true;
+    case LocalSearchMethod::kAuto:
+      break;
+  }
+  return !instance.conflicts.empty() && instance.num_columns() <= kSwapSearchMaxColumns;
+}
 
 LocalSearchResult improve_by_local_search(const Instance& instance,
                                           std::span<const ColumnIndex> start,
@@ -382,6 +305,7 @@ LocalSearchResult improve_by_local_search(const Instance& instance,
       throw InputError("initial solution: column " + std::to_string(j.value()) +
                        " is out of range (instance " + instance.name + " has " +
                        std::to_string(instance.num_columns()) + " columns)");
+  if (uses_swap_search(instance, options.method)) return run_swap_search(instance, start, options);
   WeightedSearch search(instance, options);
   return search.run(start);
 }
@@ -393,6 +317,7 @@ Solution LocalSearchBackend::solve(const Instance& model, const SolverOptions& o
   ls.seed = options.seed;
   ls.interrupt = options.interrupt;
   ls.verbosity = options.verbosity;
+  if (const char* e = std::getenv("OSVP_LS_METHOD")) ls.method = *e == 'r' ? LocalSearchMethod::kRowWeighting : LocalSearchMethod::kSwap;  // TEMP
   const std::vector<ColumnIndex> none;
   const LocalSearchResult r = improve_by_local_search(
       model,

@@ -59,6 +59,14 @@
 
 namespace osvp {
 
+// Which search runs (see the header comment of each).
+enum class LocalSearchMethod {
+  kAuto,          // swaps for models with conflicts and at most kSwapSearchMaxColumns columns
+  kRowWeighting,  // this file's RWLS-style search
+  kSwap,          // solvers/swap_search.hpp
+};
+inline constexpr std::int32_t kSwapSearchMaxColumns = 1000;
+
 struct LocalSearchOptions {
   double time_limit_seconds = std::numeric_limits<double>::infinity();
   std::int64_t move_budget = -1;  // < 0: no budget
@@ -67,6 +75,7 @@ struct LocalSearchOptions {
   // Stop as soon as a feasible selection of at most this cost is found (e.g. a proved bound).
   double target_objective = -std::numeric_limits<double>::infinity();
   int verbosity = 0;  // 2: every improvement on stderr
+  LocalSearchMethod method = LocalSearchMethod::kAuto;
 };
 
 struct LocalSearchResult {
@@ -86,6 +95,9 @@ struct LocalSearchResult {
   std::string stop_reason;  // "time limit", "move budget", "interrupted", "target", "optimal", ...
   std::string message;      // why no solution was found
 };
+
+// True when improve_by_local_search runs the swap search on this instance.
+bool uses_swap_search(const Instance& instance, LocalSearchMethod method);
 
 // Runs the local search from `start` (may be empty, infeasible or partial; fixed columns are
 // added). Throws InputError if a start column is out of range.

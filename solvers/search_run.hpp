@@ -1,0 +1,127 @@
+// What the two local searches (solvers/local_search.cpp: row weighting; solvers/swap_search.cpp:
+// swaps) share: the incremental state, the seeded random stream, the fixed and forbidden
+// columns, the stopping rules, the best selection found and the result.
+//
+// It is a base class rather than a member so that each search reads like its algorithm
+// (state_, record_best(), stopped()) without a prefix on every line; it holds no search logic.
+// Internal to the local search back end: include it only from those two files.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "instances/base/random.hpp"
+#include "solvers/cover_state.hpp"
+#include "solvers/deadline.hpp"
+#include "solvers/local_search.hpp"
+
+namespace osvp::local_search_detail {
+
+class SearchRun {
+ protected:
+  SearchRun(const Instance& instance, const LocalSearchOptions& options)
+      : in_(instance),
+        options_(options),
+        clock_(options.time_limit_seconds, options.interrupt),
+        state_(instance),
+        rng_(options.seed),
+        fixed_(static_cast<std::size_t>(instance.num_columns()), 0),
+        forbidden_(static_cast<std::size_t>(instance.num_columns()), 0) {
+    for (ColumnIndex j : in_.fixed_columns) {
+      fixed_[j] = 1;
+      fixed_cost_ += in_.cost[j];
+    }
+    for (ColumnIndex j : in_.fixed_columns)
+      for (ColumnIndex k : state_.conflict_neighbors(j)) forbidden_[k] = 1;
+  }
+
+  // True when the search must stop; the clock is read every `clock_interval` moves only.
+  bool stopped(std::int64_t clock_interval) {
+    if (!stop_reason_.empty()) return true;
+    if (best_ && best_cost_ <= options_.target_objective) return stop("target");
+    if (options_.move_budget >= 0 && moves_ >= options_.move_budget) return stop("move budget");
+    if (moves_ % clock_interval == 0) {
+      if (clock_.interrupted()) return stop("interrupted");
+      if (clock_.expired()) return stop("time limit");
+    }
+    return false;
+  }
+  bool stop(const std::string& reason) {
+    stop_reason_ = reason;
+    return true;
+  }
+
+  // True when a selection containing j could still be cheaper than the best.
+  [[nodiscard]] bool could_fit(ColumnIndex j) const {
+    return !best_ || fixed_cost_ + in_.cost[j] < best_cost_ - tolerance_;
+  }
+  // True when a selection of this cost would beat the best.
+  [[nodiscard]] bool beats_best(double cost) const {
+    return !best_ || cost < best_cost_ - tolerance_;
+  }
+
+  // Records the state when it is feasible (the caller checks) and cheaper than the best.
+  void record_best() {
+    const double cost = state_.cost();
+    if (best_ && cost >= best_cost_ - tolerance_) return;
+    best_ = true;
+    best_cost_ = cost;
+    tolerance_ = 1e-9 * std::max(1.0, std::abs(cost));
+    best_columns_ = state_.selection();
+    move_of_best_ = moves_;
+    seconds_to_best_ = clock_.elapsed();
+    if (options_.verbosity >= 2)
+      std::fprintf(stderr, "local-search: cost %.10g at move %lld (%.3f s)\n", cost,
+                   static_cast<long long>(moves_), seconds_to_best_);
+  }
+
+  [[nodiscard]] LocalSearchResult result() const {
+    LocalSearchResult r;
+    r.feasible = best_;
+    r.moves = moves_;
+    r.flips = flips_;
+    r.seconds = clock_.elapsed();
+    r.stop_reason = stop_reason_;
+    r.start_cost = start_cost_;
+    r.lower_bound = fixed_cost_;
+    if (best_) {
+      r.columns = best_columns_;
+      std::sort(r.columns.begin(), r.columns.end());
+      r.cost = 0;
+      for (ColumnIndex j : r.columns) r.cost += in_.cost[j];
+      r.move_of_best = move_of_best_;
+      r.seconds_to_best = seconds_to_best_;
+      r.proved_optimal = proved_optimal_ || r.cost <= fixed_cost_;
+      if (r.proved_optimal) r.lower_bound = r.cost;
+    } else {
+      r.message = message_.empty() ? "no solution found within the limits" : message_;
+    }
+    return r;
+  }
+
+  const Instance& in_;
+  const LocalSearchOptions& options_;
+  Deadline clock_;
+  CoverState state_;
+  Random rng_;
+  ColumnVector<std::uint8_t> fixed_;
+  ColumnVector<std::uint8_t> forbidden_;  // conflicts with a fixed column: never added
+  double fixed_cost_ = 0.0;
+  std::int64_t moves_ = 0;
+  std::int64_t flips_ = 0;
+  bool best_ = false;
+  double best_cost_ = std::numeric_limits<double>::infinity();
+  double tolerance_ = 0.0;
+  double start_cost_ = std::numeric_limits<double>::infinity();
+  std::vector<ColumnIndex> best_columns_;
+  std::int64_t move_of_best_ = -1;
+  double seconds_to_best_ = 0.0;
+  bool proved_optimal_ = false;
+  std::string stop_reason_;
+  std::string message_;
+};
+
+}  // namespace osvp::local_search_detail

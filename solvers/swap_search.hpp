@@ -1,0 +1,52 @@
+// Swap search with breakout weighting: the local search for small models with conflicts.
+//
+// View-planning models (144 views, unit costs, demand alpha 1-7, distance conflicts at the
+// largest feasible beta) are tight packings: the optimum often needs nearly as many mutually
+// non-conflicting views as exist at all (elephant alpha 2: 14 of at most 15), so a feasible
+// selection is a rare arrangement and moving one view usually means moving its neighbours.
+// Measured on the 84 public-mesh instances (benchmarks/local_search_views_benchmark.cpp), the
+// row-weighting search of solvers/local_search.cpp, which adds one column of one random
+// unsatisfied row per move, found no feasible selection at all on 17 of them in 0.1 s (some not
+// in 5 s, with conflicts as penalties or kept hard by exchanges alike). What works is to look at
+// every move, which such small models allow:
+//
+// - State: any selection S with cost(S) < best cost (no bound before the first solution);
+//   infeasibility is the penalty of CoverState, sum_i w_i deficit_i + sum of u_e over violated
+//   conflicts e, with row weights w_i and conflict weights u_e (conflicts are constraints of
+//   the same kind as the rows, native to the moves).
+// - Neighbourhood, all of it per move: add v (if it fits under the bound), remove u, and swap
+//   u out for v together (if it fits). A swap is priced exactly from O(1) scores plus the
+//   interaction of u and v (CoverState::swap_interactions: the rows they share that are exactly
+//   covered, and their own conflict), so one pass over the rows of u prices every swap out of u:
+//   O(|S| * n + sum over S of the rows' lengths) per move, about 10-40 microseconds here.
+// - Breakout (Morris 1993) / guided local search: make the best move (ties at random) if it
+//   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows and the
+//   violated conflicts by 1, and make it anyway if it keeps the penalty (plateau). Weights
+//   reshape the landscape exactly where the search is stuck, which suits a constraint
+//   satisfaction problem like this better than a random walk.
+// - Tabu: a column that leaves may not come back, and one that enters may not leave, for a
+//   random tenure of kTenure .. kTenure + kTenureSpread - 1 moves, so a plateau move is not
+//   undone at once. A move that is tabu is allowed when it makes the selection feasible and
+//   cheaper than the best (aspiration).
+// - On a feasible state: drop redundant columns (most expensive first), record it, and remove
+//   the column whose removal costs least weighted coverage per unit cost, then search at the
+//   tighter bound (in the unicost case: at |best| - 1, as in RWLS).
+// - Start: the given selection completed by greedy (solvers/greedy.hpp), which respects the
+//   conflicts and so may stop short of feasibility; the search continues from there.
+//
+// Determinism: random draws only from instances/base/random.hpp with the seed, the clock only
+// stops the search (read every 16 moves), so a move budget gives the same bits on every run.
+#pragma once
+
+#include <span>
+
+#include "solvers/local_search.hpp"
+
+namespace osvp {
+
+// The swap search (see above); same contract as improve_by_local_search, whose start columns
+// must be in range (it checks them before calling this).
+LocalSearchResult run_swap_search(const Instance& instance, std::span<const ColumnIndex> start,
+                                  const LocalSearchOptions& options);
+
+}  // namespace osvp
