@@ -17,11 +17,16 @@ add_executable(osvp_tests
   lp_ipopt_test.cpp
   path_test.cpp
   plan_test.cpp
+  statistics_test.cpp
   mesh_test.cpp
   views_test.cpp
   visibility_test.cpp
   voxels_test.cpp
   local_search_test.cpp
+  capture_test.cpp
+  degradation_test.cpp
+  evaluation_test.cpp
+  study_test.cpp
 )
 target_link_libraries(osvp_tests PRIVATE osvp_analysis GTest::gtest GTest::gtest_main)
 target_compile_definitions(osvp_tests PRIVATE

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,11 +31,16 @@
 namespace osvp {
 
 enum class PlannerKind { kOptimized, kRandom, kPattern };
+
+// The default initial camera position: view radius 3, 30 degrees elevation, azimuth 0.
+inline const Eigen::Vector3d kDefaultInitialView(2.598076211353316, 0.0, 1.5);
 std::string planner_kind_name(PlannerKind kind);  // "ours", "random", "pattern"
 
 struct PlanOptions {
   // Object and frame.
   std::string mesh = "builtin:default";
+  std::shared_ptr<const TriangleMesh> mesh_data;  // planned on instead of loading `mesh` (e.g. a degraded prior)
+  std::string name;                               // overrides the object name derived from `mesh`
   Eigen::Matrix3d mesh_rotation = Eigen::Matrix3d::Identity();
   double object_radius_m = 0.1;
   // View space, voxels, visibility.
@@ -46,7 +52,7 @@ struct PlanOptions {
   std::int32_t alpha = 6;
   RowFilter row_filter = RowFilter::kPaperCompatible;
   std::int32_t filter_threshold = 20;
-  Eigen::Vector3d initial_view = Eigen::Vector3d(2.598076211353316, 0.0, 1.5);  // object units
+  Eigen::Vector3d initial_view = kDefaultInitialView;  // object units
   std::optional<double> beta;  // fixed beta (no search)
   BetaSearchMode beta_search = BetaSearchMode::kPaperGrid;
   bool optimal_probes = false;  // see BetaSearchOptions
@@ -55,6 +61,7 @@ struct PlanOptions {
   double time_limit_seconds = 60;  // per solve
   double total_time_limit_seconds = std::numeric_limits<double>::infinity();
   std::uint64_t seed = 1;
+  std::int64_t move_budget = -1;  // local search moves per solve (< 0: until the time limit)
   bool presolve = true;
   // Baselines.
   PlannerKind planner = PlannerKind::kOptimized;
