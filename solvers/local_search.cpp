@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 
 #include "instances/base/error.hpp"
@@ -317,7 +316,6 @@ Solution LocalSearchBackend::solve(const Instance& model, const SolverOptions& o
   ls.seed = options.seed;
   ls.interrupt = options.interrupt;
   ls.verbosity = options.verbosity;
-  if (const char* e = std::getenv("OSVP_LS_METHOD")) ls.method = *e == 'r' ? LocalSearchMethod::kRowWeighting : LocalSearchMethod::kSwap;  // TEMP
   const std::vector<ColumnIndex> none;
   const LocalSearchResult r = improve_by_local_search(
       model,
