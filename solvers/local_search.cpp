@@ -165,7 +165,9 @@ class WeightedSearch : SearchRun {
   }
 
   // --- candidate choice ---------------------------------------------------------------------
-  bool fits_now(ColumnIndex j) const { return beats_best(state_.cost() + in_.cost[j]); }
+  bool fits_now(ColumnIndex j) const {
+    return beats_best(state_.cost() + in_.cost[j]);
+  }
 
   // Best unselected column of row r by add ratio; prefers columns whose configuration changed,
   // then the oldest timestamp.
@@ -310,7 +312,7 @@ LocalSearchResult improve_by_local_search(const Instance& instance,
 }
 
 Solution LocalSearchBackend::solve(const Instance& model, const SolverOptions& options) {
-  LocalSearchOptions ls;
+  LocalSearchOptions ls = defaults_;
   ls.time_limit_seconds = options.time_limit_seconds;
   ls.move_budget = options.move_budget;
   ls.seed = options.seed;

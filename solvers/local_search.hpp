@@ -67,8 +67,14 @@ enum class LocalSearchMethod {
 };
 inline constexpr std::int32_t kSwapSearchMaxColumns = 1000;
 
+// What time_limit_seconds and the reported seconds measure. Thread CPU time makes a limit mean
+// the same amount of search on a loaded machine (benchmarks run beside builds); wall time is what
+// a user waiting for a plan cares about.
+enum class LocalSearchClock { kWall, kThreadCpu };
+
 struct LocalSearchOptions {
   double time_limit_seconds = std::numeric_limits<double>::infinity();
+  LocalSearchClock clock = LocalSearchClock::kWall;
   std::int64_t move_budget = -1;  // < 0: no budget
   std::uint64_t seed = 1;
   const std::atomic<bool>* interrupt = nullptr;
@@ -107,10 +113,16 @@ LocalSearchResult improve_by_local_search(const Instance& instance,
 
 class LocalSearchBackend final : public Backend {
  public:
+  // `defaults` supplies what SolverOptions has no field for (method, clock); solve() takes the
+  // time limit, budget, seed, interrupt and verbosity from its SolverOptions.
+  explicit LocalSearchBackend(LocalSearchOptions defaults = {}) : defaults_(defaults) {}
   [[nodiscard]] std::string name() const override { return "local-search"; }
   [[nodiscard]] bool is_exact() const override { return false; }
   // Uses time_limit_seconds, move_budget, seed, interrupt, verbosity and initial_solution.
   Solution solve(const Instance& model, const SolverOptions& options) override;
+
+ private:
+  LocalSearchOptions defaults_;
 };
 
 }  // namespace osvp

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,41 @@
 
 namespace osvp::local_search_detail {
 
+// Seconds since construction on the clock the options ask for (LocalSearchClock); the interrupt
+// flag is Deadline's.
+class SearchClock {
+ public:
+  explicit SearchClock(const LocalSearchOptions& options)
+      : wall_(std::numeric_limits<double>::infinity(), options.interrupt),
+        cpu_(options.clock == LocalSearchClock::kThreadCpu),
+        limit_(options.time_limit_seconds),
+        cpu_start_(cpu_ ? thread_cpu_seconds() : 0.0) {}
+
+  [[nodiscard]] double elapsed() const {
+    return cpu_ ? thread_cpu_seconds() - cpu_start_ : wall_.elapsed();
+  }
+  [[nodiscard]] bool expired() const { return elapsed() >= limit_; }
+  [[nodiscard]] bool interrupted() const { return wall_.interrupted(); }
+
+ private:
+  static double thread_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+
+  Deadline wall_;
+  bool cpu_;
+  double limit_;
+  double cpu_start_;
+};
+
 class SearchRun {
  protected:
   SearchRun(const Instance& instance, const LocalSearchOptions& options)
       : in_(instance),
         options_(options),
-        clock_(options.time_limit_seconds, options.interrupt),
+        clock_(options),
         state_(instance),
         rng_(options.seed),
         fixed_(static_cast<std::size_t>(instance.num_columns()), 0),
@@ -104,7 +134,7 @@ class SearchRun {
 
   const Instance& in_;
   const LocalSearchOptions& options_;
-  Deadline clock_;
+  SearchClock clock_;
   CoverState state_;
   Random rng_;
   ColumnVector<std::uint8_t> fixed_;

@@ -14,8 +14,10 @@ namespace {
 using local_search_detail::SearchRun;
 
 constexpr std::int64_t kClockInterval = 16;  // moves between two looks at the clock
-constexpr std::int64_t kTenure = 3;          // tabu tenure: kTenure + [0, kTenureSpread)
+constexpr std::int64_t kTenure = 1;          // tabu tenure: kTenure + [0, kTenureSpread)
 constexpr std::uint64_t kTenureSpread = 3;
+constexpr std::int64_t kRestartAfter = 2000;     // moves without a new best before a restart
+constexpr std::int64_t kConflictWeightStep = 2;  // breakout raise of a violated conflict
 
 // One move: remove `out`, add `in`, or both (a swap).
 struct Move {
@@ -141,6 +143,7 @@ class SwapSearch : SearchRun {
   }
 
   void step() {
+    if (best_ && moves_ - std::max(last_restart_, move_of_best_) >= kRestartAfter) restart();
     if (state_.is_feasible()) {
       step_from_feasible();
       return;
@@ -180,6 +183,28 @@ class SwapSearch : SearchRun {
     }
   }
 
+  // A fresh start under the best cost: weights back to 1, tabu cleared, and a random selection
+  // of mutually non-conflicting columns (random order, each added if it conflicts with none so
+  // far and keeps the cost under the best).
+  void restart() {
+    last_restart_ = moves_;
+    state_.reset_weights();
+    const std::vector<ColumnIndex> selected = state_.selection();
+    for (ColumnIndex j : selected)
+      if (!fixed_[j]) state_.deselect(j);
+    std::vector<ColumnIndex> order;
+    for (ColumnIndex v : index_range<ColumnIndex>(in_.num_columns()))
+      if (!state_.is_selected(v) && !forbidden_[v]) order.push_back(v);
+    rng_.shuffle(order);
+    for (ColumnIndex v : order)
+      if (state_.conflicts_with_selection(v) == 0 && beats_best(state_.cost() + in_.cost[v]))
+        state_.select(v);
+    flips_ += static_cast<std::int64_t>(selected.size() + state_.selection().size());
+    std::fill(enter_after_.begin(), enter_after_.end(), -1);
+    std::fill(leave_after_.begin(), leave_after_.end(), -1);
+    pairs_.rebuild();
+  }
+
   // --- choosing the move --------------------------------------------------------------------
   // The best move over the whole neighbourhood, ties broken uniformly at random: a move that
   // makes the state feasible (score == penalty, the largest score there is) whether tabu or not
@@ -190,24 +215,28 @@ class SwapSearch : SearchRun {
   // where picking on the fly (a compare and a random draw per tie) took most of the step time.
   std::optional<Move> best_move() {
     fill_move_table();
-    const std::vector<std::int64_t>& score = table_.score;
-    const std::vector<std::int64_t>& free_score = table_.free_score;
     const std::int64_t penalty = state_.penalty();
-    std::int64_t best_any = kNoScore, best_free = kNoScore;
-    for (std::size_t t = 0; t < score.size(); ++t) {
-      best_any = std::max(best_any, score[t]);
-      best_free = std::max(best_free, free_score[t]);
-    }
+    const std::int64_t best_any =
+        *std::max_element(table_.block_best_any.begin(), table_.block_best_any.end());
+    const std::int64_t best_free =
+        *std::max_element(table_.block_best_free.begin(), table_.block_best_free.end());
     if (best_any == kNoScore) return std::nullopt;
     // score <= penalty always; best_any == penalty means a move reaches feasibility.
     const bool any = best_any == penalty || best_free == kNoScore;
-    const std::vector<std::int64_t>& pool = any ? score : free_score;
+    const std::vector<std::int64_t>& pool = any ? table_.score : table_.free_score;
+    const std::vector<std::int64_t>& block_best =
+        any ? table_.block_best_any : table_.block_best_free;
     const std::int64_t target = any ? best_any : best_free;
+    const std::size_t block = table_.block();
     std::uint64_t ties = 0;
-    for (const std::int64_t x : pool) ties += x == target;
+    for (std::size_t b = 0; b < block_best.size(); ++b)
+      if (block_best[b] == target)
+        for (std::size_t t = b * block; t < (b + 1) * block; ++t) ties += pool[t] == target;
     std::uint64_t r = rng_.below(ties);
-    for (std::size_t t = 0; t < pool.size(); ++t)
-      if (pool[t] == target && r-- == 0) return table_.move(t, target);
+    for (std::size_t b = 0; b < block_best.size(); ++b)
+      if (block_best[b] == target)
+        for (std::size_t t = b * block; t < (b + 1) * block; ++t)
+          if (pool[t] == target && r-- == 0) return table_.move(t, target);
     return std::nullopt;  // not reached: `ties` counted the same entries
   }
 
@@ -220,6 +249,7 @@ class SwapSearch : SearchRun {
   struct MoveTable {
     std::vector<ColumnIndex> entering, leaving;
     std::vector<std::int64_t> score, free_score;
+    std::vector<std::int64_t> block_best_any, block_best_free;  // largest entry of each block
 
     [[nodiscard]] std::size_t block() const { return entering.size() + 1; }
     [[nodiscard]] Move move(std::size_t t, std::int64_t s) const {
@@ -238,8 +268,11 @@ class SwapSearch : SearchRun {
     table_.leaving.clear();
     for (ColumnIndex u : state_.selection())
       if (!fixed_[u]) table_.leaving.push_back(u);
-    table_.score.assign(block * (table_.leaving.size() + 1), kNoScore);
-    table_.free_score.assign(table_.score.size(), kNoScore);
+    table_.score.resize(block * (table_.leaving.size() + 1));
+    table_.free_score.resize(table_.score.size());
+    table_.score[0] = table_.free_score[0] = kNoScore;
+    table_.block_best_any.clear();
+    table_.block_best_free.clear();
     const double cost = state_.cost();
     score_block(1, 0, nullptr, budget_above(cost), false);
     for (std::size_t b = 1; b <= table_.leaving.size(); ++b) {
@@ -249,6 +282,8 @@ class SwapSearch : SearchRun {
       table_.score[b * block] = leave;
       table_.free_score[b * block] = u_tabu ? kNoScore : leave;
       score_block(b * block + 1, leave, pairs_.of(u), budget_above(cost - in_.cost[u]), u_tabu);
+      table_.block_best_any.back() = std::max(table_.block_best_any.back(), leave);
+      if (!u_tabu) table_.block_best_free.back() = std::max(table_.block_best_free.back(), leave);
     }
   }
 
@@ -266,12 +301,18 @@ class SwapSearch : SearchRun {
     const std::size_t e = table_.entering.size();
     std::int64_t* score = table_.score.data() + first;
     std::int64_t* free_score = table_.free_score.data() + first;
+    std::int64_t best_any = kNoScore, best_free = kNoScore;
     for (std::size_t k = 0; k < e; ++k) {
       const std::int64_t s = leave + entering_score_[k] + (pair ? pair[entering_index_[k]] : 0);
       const std::int64_t fitting = entering_cost_[k] < budget ? s : kNoScore;
+      const std::int64_t free = out_tabu || entering_tabu_[k] ? kNoScore : fitting;
       score[k] = fitting;
-      free_score[k] = out_tabu || entering_tabu_[k] ? kNoScore : fitting;
+      free_score[k] = free;
+      best_any = std::max(best_any, fitting);
+      best_free = std::max(best_free, free);
     }
+    table_.block_best_any.push_back(best_any);
+    table_.block_best_free.push_back(best_free);
   }
 
   // The unselected columns that may enter (not forbidden, not alone over the best cost), with
@@ -353,11 +394,12 @@ class SwapSearch : SearchRun {
   void raise_weights() {
     for (RowIndex i : state_.unsatisfied_rows()) state_.add_weight(i, 1);
     for (std::int32_t e : state_.violated_conflict_list()) {
-      state_.add_conflict_weight(e, 1);
-      pairs_.after_conflict_weight(e, 1);
+      state_.add_conflict_weight(e, kConflictWeightStep);
+      pairs_.after_conflict_weight(e, kConflictWeightStep);
     }
   }
 
+  std::int64_t last_restart_ = 0;
   ColumnVector<std::int64_t> enter_after_;  // a removed column may not enter up to this move
   ColumnVector<std::int64_t> leave_after_;  // an added column may not leave up to this move
   MoveTable table_;
