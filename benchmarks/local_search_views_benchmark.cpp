@@ -11,11 +11,15 @@
 //   --dump DIR    also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
 //                 proved optimum to DIR/optima.tsv, so that --models can rerun without the search
 //   --models DIR  read the models and optima written by --dump instead of building them
+//   --wall-clock  time limit and times on the wall clock; by default they count the search
+//                 thread's CPU time, so that the figures do not depend on the machine's load
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
@@ -41,15 +45,16 @@ struct ViewModel {
 struct Tally {
   int instances = 0, optimal = 0, within = 0, in_time = 0, runs = 0, optimal_runs = 0;
   double worst_gap = 0;
+  std::vector<double> times_to_best;  // of every run
 };
 
 // Runs the local search on one model for each seed and prints the row of the worst seed.
 void run_model(const ViewModel& vm, double limit, std::uint64_t seed, int seeds, bool presolve,
-               Tally& tally) {
+               LocalSearchClock clock, Tally& tally) {
   double worst_gap = -1, worst_to_best = 0, worst_found = 0, rate = 0;
   int optimal_seeds = 0;
   for (int s = 0; s < seeds; ++s) {
-    LocalSearchBackend ls;
+    LocalSearchBackend ls({.clock = clock});
     SolverOptions so;
     so.time_limit_seconds = limit;
     so.seed = seed + static_cast<std::uint64_t>(s);
@@ -58,6 +63,7 @@ void run_model(const ViewModel& vm, double limit, std::uint64_t seed, int seeds,
         has_solution(sol.status) ? 100.0 * (sol.objective - vm.optimum) / vm.optimum : 100.0;
     const double to_best = sol.statistic("seconds_to_best", sol.seconds);
     optimal_seeds += gap <= 1e-9;
+    tally.times_to_best.push_back(to_best);
     rate += sol.statistic("moves_per_second") / seeds;
     if (gap > worst_gap || (gap == worst_gap && to_best > worst_to_best)) {
       worst_gap = gap;
@@ -87,6 +93,7 @@ int main(int argc, char** argv) {
   double limit = 0.1;
   std::uint64_t seed = 1;
   bool presolve = true;
+  LocalSearchClock clock = LocalSearchClock::kThreadCpu;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const char* next = i + 1 < argc ? argv[i + 1] : "";
@@ -98,6 +105,7 @@ int main(int argc, char** argv) {
     if (a == "--seeds") seeds = std::max(1, std::atoi(next));
     if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
     if (a == "--no-presolve") presolve = false;
+    if (a == "--wall-clock") clock = LocalSearchClock::kWall;
     if (a == "--dump") dump = next;
     if (a == "--models") models = next;
   }
@@ -120,7 +128,7 @@ int main(int argc, char** argv) {
       if (!std::regex_search(vm.mesh, pattern) || vm.alpha < alpha_lo || vm.alpha > alpha_hi)
         continue;
       vm.model = read_instance(models + "/" + file);
-      run_model(vm, limit, seed, seeds, presolve, tally);
+      run_model(vm, limit, seed, seeds, presolve, clock, tally);
     }
   } else {
     for (const auto& mesh : bench::mesh_table(cache)) {
@@ -145,14 +153,20 @@ int main(int argc, char** argv) {
           optima_out << vm.mesh << '\t' << alpha << '\t' << vm.beta << '\t' << vm.optimum << '\t'
                      << file << '\n';
         }
-        run_model(vm, limit, seed, seeds, presolve, tally);
+        run_model(vm, limit, seed, seeds, presolve, clock, tally);
       }
     }
   }
+  std::vector<double>& t = tally.times_to_best;
+  std::sort(t.begin(), t.end());
+  const double median = t.empty() ? 0.0 : t[t.size() / 2], longest = t.empty() ? 0.0 : t.back();
   std::printf(
       "\n%d instances: %d optimal, %d within 0.5 %%, worst gap %.2f %%, best found within 0.1 s "
-      "on %d; %d of %d runs optimal (time limit %.3f s, seeds %llu..%llu)\n",
+      "on %d; %d of %d runs optimal; time to best median %.4f s, max %.4f s (%s; time limit "
+      "%.3f s, seeds %llu..%llu)\n",
       tally.instances, tally.optimal, tally.within, tally.worst_gap, tally.in_time,
-      tally.optimal_runs, tally.runs, limit, static_cast<unsigned long long>(seed),
+      tally.optimal_runs, tally.runs, median, longest,
+      clock == LocalSearchClock::kThreadCpu ? "thread CPU time" : "wall-clock time", limit,
+      static_cast<unsigned long long>(seed),
       static_cast<unsigned long long>(seed + static_cast<std::uint64_t>(seeds) - 1));
 }

@@ -114,6 +114,7 @@ class SwapSearch : SearchRun {
       : SearchRun(instance, options),
         enter_after_(static_cast<std::size_t>(instance.num_columns()), -1),
         leave_after_(static_cast<std::size_t>(instance.num_columns()), -1),
+        zeros_(static_cast<std::size_t>(instance.num_columns()), 0),
         pairs_(state_) {}
 
   LocalSearchResult run(std::span<const ColumnIndex> start) {
@@ -210,80 +211,113 @@ class SwapSearch : SearchRun {
   // makes the state feasible (score == penalty, the largest score there is) whether tabu or not
   // (aspiration), else the best non-tabu move, else (everything tabu) the best move.
   //
-  // All moves are scored into one table first (MoveTable), then the choice is made by plain
-  // scans over it: branch-free loops over contiguous scores run at a few moves per nanosecond,
-  // where picking on the fly (a compare and a random draw per tie) took most of the step time.
+  // The moves come in blocks (MoveBlocks): the adds, then per leaving column its removal and its
+  // swaps. A first pass keeps only each block's best score (with and without the tabu moves), in
+  // branch-free loops over contiguous arrays; the chosen score's ties are then counted and drawn
+  // by rescoring just the blocks that reach it, so the random stream is read once per step and
+  // nothing is stored per move. Picking on the fly (a compare and a random draw per tie) took
+  // most of the step time.
   std::optional<Move> best_move() {
-    fill_move_table();
-    const std::int64_t penalty = state_.penalty();
-    const std::int64_t best_any =
-        *std::max_element(table_.block_best_any.begin(), table_.block_best_any.end());
-    const std::int64_t best_free =
-        *std::max_element(table_.block_best_free.begin(), table_.block_best_free.end());
+    collect_moves();
+    std::int64_t best_any = kNoScore, best_free = kNoScore;
+    for (std::size_t b = 0; b < blocks_.best_any.size(); ++b) {
+      best_any = std::max(best_any, blocks_.best_any[b]);
+      best_free = std::max(best_free, blocks_.best_free[b]);
+    }
     if (best_any == kNoScore) return std::nullopt;
     // score <= penalty always; best_any == penalty means a move reaches feasibility.
-    const bool any = best_any == penalty || best_free == kNoScore;
-    const std::vector<std::int64_t>& pool = any ? table_.score : table_.free_score;
-    const std::vector<std::int64_t>& block_best =
-        any ? table_.block_best_any : table_.block_best_free;
+    const bool any = best_any == state_.penalty() || best_free == kNoScore;
+    const std::vector<std::int64_t>& block_best = any ? blocks_.best_any : blocks_.best_free;
     const std::int64_t target = any ? best_any : best_free;
-    const std::size_t block = table_.block();
     std::uint64_t ties = 0;
-    for (std::size_t b = 0; b < block_best.size(); ++b)
-      if (block_best[b] == target)
-        for (std::size_t t = b * block; t < (b + 1) * block; ++t) ties += pool[t] == target;
+    for_each_move_scoring(target, any, block_best, [&](std::size_t, std::int64_t) { ++ties; });
     std::uint64_t r = rng_.below(ties);
-    for (std::size_t b = 0; b < block_best.size(); ++b)
-      if (block_best[b] == target)
-        for (std::size_t t = b * block; t < (b + 1) * block; ++t)
-          if (pool[t] == target && r-- == 0) return table_.move(t, target);
-    return std::nullopt;  // not reached: `ties` counted the same entries
+    std::optional<Move> chosen;
+    for_each_move_scoring(target, any, block_best, [&](std::size_t b, std::int64_t slot) {
+      if (r-- == 0 && !chosen) chosen = blocks_.move(b, slot, target);
+    });
+    return chosen;
   }
 
   static constexpr std::int64_t kNoScore = std::numeric_limits<std::int64_t>::min();
 
-  // Every move of one step: block 0 holds the adds (slot 0 unused), block b >= 1 the removal of
-  // the b-th leaving column (slot 0) and its swaps (slot 1 + k for the k-th entering column).
-  // Moves that would not stay under the best cost score kNoScore; free_score is kNoScore for tabu
-  // moves as well.
-  struct MoveTable {
+  // The moves of one step. Block 0 holds the adds, block b >= 1 the removal of leaving[b - 1]
+  // (slot -1) and its swaps (slot k for the k-th entering column).
+  struct MoveBlocks {
     std::vector<ColumnIndex> entering, leaving;
-    std::vector<std::int64_t> score, free_score;
-    std::vector<std::int64_t> block_best_any, block_best_free;  // largest entry of each block
+    std::vector<std::int64_t> best_any, best_free;  // per block; kNoScore: none (that is free)
 
-    [[nodiscard]] std::size_t block() const { return entering.size() + 1; }
-    [[nodiscard]] Move move(std::size_t t, std::int64_t s) const {
-      const std::size_t b = t / block(), p = t % block();
+    [[nodiscard]] Move move(std::size_t b, std::int64_t slot, std::int64_t score) const {
       Move m;
-      m.score = s;
+      m.score = score;
       if (b > 0) m.out = leaving[b - 1];
-      if (p > 0) m.in = entering[p - 1];
+      if (slot >= 0) m.in = entering[static_cast<std::size_t>(slot)];
       return m;
     }
   };
 
-  void fill_move_table() {
+  // What the scores of block b depend on.
+  struct BlockInput {
+    std::int64_t leave = 0;              // remove score of the leaving column (0: adds)
+    const std::int64_t* pair = nullptr;  // its pair interactions (zeros: adds)
+    double budget = 0;                   // entering columns must cost less
+    bool out_tabu = false;
+  };
+  [[nodiscard]] BlockInput block_input(std::size_t b) const {
+    if (b == 0) return {0, zeros_.data(), budget_above(state_.cost()), false};
+    const ColumnIndex u = blocks_.leaving[b - 1];
+    return {state_.remove_score(u), pairs_.of(u), budget_above(state_.cost() - in_.cost[u]),
+            leave_after_[u] >= moves_};
+  }
+
+  // Calls f(k, score, free_score) for every entering column k of a block: the score of adding it
+  // (block 0) or swapping it in, kNoScore when it does not fit under the budget, and free_score
+  // the same but kNoScore for a tabu move.
+  template <class F>
+  void score_block(const BlockInput& in, F&& f) const {
+    const std::size_t e = blocks_.entering.size();
+    if (!(min_entering_cost_ < in.budget)) return;  // nothing fits
+    const bool all_fit = max_entering_cost_ < in.budget;
+    for (std::size_t k = 0; k < e; ++k) {
+      const std::int64_t s = in.leave + entering_score_[k] + in.pair[entering_index_[k]];
+      const std::int64_t fitting = all_fit || entering_cost_[k] < in.budget ? s : kNoScore;
+      f(k, fitting, in.out_tabu || entering_tabu_[k] ? kNoScore : fitting);
+    }
+  }
+
+  // The entering and leaving columns and every block's best scores.
+  void collect_moves() {
     collect_entering();
-    const std::size_t e = table_.entering.size(), block = e + 1;
-    table_.leaving.clear();
+    blocks_.leaving.clear();
     for (ColumnIndex u : state_.selection())
-      if (!fixed_[u]) table_.leaving.push_back(u);
-    table_.score.resize(block * (table_.leaving.size() + 1));
-    table_.free_score.resize(table_.score.size());
-    table_.score[0] = table_.free_score[0] = kNoScore;
-    table_.block_best_any.clear();
-    table_.block_best_free.clear();
-    const double cost = state_.cost();
-    score_block(1, 0, nullptr, budget_above(cost), false);
-    for (std::size_t b = 1; b <= table_.leaving.size(); ++b) {
-      const ColumnIndex u = table_.leaving[b - 1];
-      const bool u_tabu = leave_after_[u] >= moves_;
-      const std::int64_t leave = state_.remove_score(u);
-      table_.score[b * block] = leave;
-      table_.free_score[b * block] = u_tabu ? kNoScore : leave;
-      score_block(b * block + 1, leave, pairs_.of(u), budget_above(cost - in_.cost[u]), u_tabu);
-      table_.block_best_any.back() = std::max(table_.block_best_any.back(), leave);
-      if (!u_tabu) table_.block_best_free.back() = std::max(table_.block_best_free.back(), leave);
+      if (!fixed_[u]) blocks_.leaving.push_back(u);
+    blocks_.best_any.clear();
+    blocks_.best_free.clear();
+    for (std::size_t b = 0; b <= blocks_.leaving.size(); ++b) {
+      const BlockInput in = block_input(b);
+      std::int64_t best_any = b > 0 ? in.leave : kNoScore;
+      std::int64_t best_free = b > 0 && !in.out_tabu ? in.leave : kNoScore;
+      score_block(in, [&](std::size_t, std::int64_t score, std::int64_t free) {
+        best_any = std::max(best_any, score);
+        best_free = std::max(best_free, free);
+      });
+      blocks_.best_any.push_back(best_any);
+      blocks_.best_free.push_back(best_free);
+    }
+  }
+
+  // Calls f(b, slot) for every move scoring `target` (counting tabu moves when `any`), in block
+  // and slot order, rescoring only the blocks whose best reaches it.
+  template <class F>
+  void for_each_move_scoring(std::int64_t target, bool any,
+                             const std::vector<std::int64_t>& block_best, F&& f) const {
+    for (std::size_t b = 0; b < block_best.size(); ++b) {
+      if (block_best[b] != target) continue;
+      const BlockInput in = block_input(b);
+      if (b > 0 && in.leave == target && (any || !in.out_tabu)) f(b, -1);
+      score_block(in, [&](std::size_t k, std::int64_t score, std::int64_t free) {
+        if ((any ? score : free) == target) f(b, static_cast<std::int64_t>(k));
+      });
     }
   }
 
@@ -294,42 +328,25 @@ class SwapSearch : SearchRun {
     return best_cost_ - tolerance_ - base;
   }
 
-  // Scores of adding each entering column (pair == nullptr) or of swapping it in for a leaving
-  // column with interactions `pair` and removal score `leave`, into table slots from `first`.
-  void score_block(std::size_t first, std::int64_t leave, const std::int64_t* pair, double budget,
-                   bool out_tabu) {
-    const std::size_t e = table_.entering.size();
-    std::int64_t* score = table_.score.data() + first;
-    std::int64_t* free_score = table_.free_score.data() + first;
-    std::int64_t best_any = kNoScore, best_free = kNoScore;
-    for (std::size_t k = 0; k < e; ++k) {
-      const std::int64_t s = leave + entering_score_[k] + (pair ? pair[entering_index_[k]] : 0);
-      const std::int64_t fitting = entering_cost_[k] < budget ? s : kNoScore;
-      const std::int64_t free = out_tabu || entering_tabu_[k] ? kNoScore : fitting;
-      score[k] = fitting;
-      free_score[k] = free;
-      best_any = std::max(best_any, fitting);
-      best_free = std::max(best_free, free);
-    }
-    table_.block_best_any.push_back(best_any);
-    table_.block_best_free.push_back(best_free);
-  }
-
   // The unselected columns that may enter (not forbidden, not alone over the best cost), with
   // their add score, cost and tabu flag of this step in contiguous arrays.
   void collect_entering() {
-    table_.entering.clear();
+    blocks_.entering.clear();
     entering_index_.clear();
     entering_score_.clear();
     entering_cost_.clear();
     entering_tabu_.clear();
+    min_entering_cost_ = std::numeric_limits<double>::infinity();
+    max_entering_cost_ = -std::numeric_limits<double>::infinity();
     for (ColumnIndex v : index_range<ColumnIndex>(in_.num_columns())) {
       if (state_.is_selected(v) || forbidden_[v] || !could_fit(v)) continue;
-      table_.entering.push_back(v);
+      blocks_.entering.push_back(v);
       entering_index_.push_back(v.value());
       entering_score_.push_back(state_.add_score(v));
       entering_cost_.push_back(in_.cost[v]);
       entering_tabu_.push_back(enter_after_[v] >= moves_ ? 1 : 0);
+      min_entering_cost_ = std::min(min_entering_cost_, in_.cost[v]);
+      max_entering_cost_ = std::max(max_entering_cost_, in_.cost[v]);
     }
   }
 
@@ -402,11 +419,13 @@ class SwapSearch : SearchRun {
   std::int64_t last_restart_ = 0;
   ColumnVector<std::int64_t> enter_after_;  // a removed column may not enter up to this move
   ColumnVector<std::int64_t> leave_after_;  // an added column may not leave up to this move
-  MoveTable table_;
-  std::vector<std::int32_t> entering_index_;  // column numbers of table_.entering
+  MoveBlocks blocks_;
+  std::vector<std::int32_t> entering_index_;  // column numbers of blocks_.entering
   std::vector<std::int64_t> entering_score_;  // add scores
   std::vector<double> entering_cost_;
   std::vector<std::uint8_t> entering_tabu_;
+  double min_entering_cost_ = 0, max_entering_cost_ = 0;
+  std::vector<std::int64_t> zeros_;  // the pair interactions of an add: none
   PairInteractions pairs_;
 };
 

@@ -6,11 +6,14 @@
 #include <atomic>
 #include <map>
 
+#include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
 #include "analysis/checker.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"
+#include "instances/visibility/instance_builder.hpp"
+#include "solvers/branch_and_bound.hpp"
 #include "solvers/cover_state.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/indexed_heap.hpp"
@@ -280,6 +283,41 @@ TEST(LocalSearch, ReachesTheBruteForceOptimumOnSmallViewPlanningStandIns) {
   }
   EXPECT_GT(feasible, 20);
   EXPECT_GE(optimal, feasible * 95 / 100) << optimal << " of " << feasible;
+}
+
+// A real view-planning model: the builtin mug seen from the 144 hemisphere views, alpha 2 and 4
+// at the beta the beta search finds with the exact back end (its solution is a proved optimum).
+// The swap search (the automatic choice there) reaches that optimum within a move budget on
+// every seed tried, never reports below it, and is deterministic.
+TEST(LocalSearch, ReachesTheProvedOptimumOnABuiltinShapeViewPlanningModel) {
+  InstanceBuildOptions build;
+  build.mesh = "builtin:default";
+  build.views = testing::shared_path("reference/hemisphere/144.txt");
+  build.grid = 20;
+  const Instance raw = build_visibility_instance(build).instance;
+  for (const int alpha : {2, 4}) {
+    FormulationOptions f;
+    f.alpha = alpha;
+    f.row_filter = RowFilter::kPaperCompatible;
+    f.initial_position = Eigen::Vector3d(2.598076211353316, 0.0, 1.5);  // the planner's default
+    BranchAndBoundBackend exact;
+    const BetaSearchResult search = search_beta(
+        raw, f, exact, {}, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false});
+    ASSERT_TRUE(search.found) << alpha;
+    ASSERT_EQ(search.solution.status, SolveStatus::kOptimal) << alpha;
+    const Instance& model = search.model.model;
+    ASSERT_FALSE(model.conflicts.empty());
+    ASSERT_TRUE(uses_swap_search(model, LocalSearchMethod::kAuto));
+    const double optimum = search.solution.objective;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      LocalSearchBackend ls;
+      const Solution s = solve_checked(ls, model, budget(20000, seed));
+      ASSERT_TRUE(has_solution(s.status)) << "alpha " << alpha << " seed " << seed;
+      EXPECT_EQ(s.objective, optimum) << "alpha " << alpha << " seed " << seed;
+      const Solution again = solve_checked(ls, model, budget(20000, seed));
+      EXPECT_EQ(again.columns, s.columns) << "alpha " << alpha << " seed " << seed;
+    }
+  }
 }
 
 TEST(LocalSearch, SameSeedAndMoveBudgetGiveTheSameBits) {
