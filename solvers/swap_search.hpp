@@ -16,23 +16,38 @@
 //   the same kind as the rows, native to the moves).
 // - Neighbourhood, all of it per move: add v (if it fits under the bound), remove u, and swap
 //   u out for v together (if it fits). A swap is priced exactly from O(1) scores plus the
-//   interaction of u and v (CoverState::swap_interactions: the rows they share that are exactly
-//   covered, and their own conflict), so one pass over the rows of u prices every swap out of u:
-//   O(|S| * n + sum over S of the rows' lengths) per move, about 10-40 microseconds here.
+//   interaction of u and v (CoverState::swap_interactions: the weights of the rows they share
+//   that are exactly covered, and their own conflict). The interactions of every selected u are
+//   kept across flips (PairInteractions in the .cpp: a flip changes them only through the rows
+//   whose coverage crosses demand), so pricing all O(|S| * n) moves is a few array passes;
+//   about 15 microseconds of CPU per move on knot1 alpha 5 (|S| = 35, 800 rows after presolve;
+//   before, recomputing every u's interactions per move took a third of the profile, and
+//   choosing the best move on the fly, a compare and a random draw per tie, another half).
 // - Breakout (Morris 1993) / guided local search: make the best move (ties at random) if it
-//   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows and the
-//   violated conflicts by 1, and make it anyway if it keeps the penalty (plateau). Weights
-//   reshape the landscape exactly where the search is stuck, which suits a constraint
-//   satisfaction problem like this better than a random walk.
+//   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows by 1 and of
+//   the violated conflicts by kConflictWeightStep = 2, and make it anyway if it keeps the
+//   penalty (plateau). Weights reshape the landscape exactly where the search is stuck, which
+//   suits a constraint satisfaction problem like this better than a random walk. (Measured on
+//   the four hardest instances, 60 seeds, 6000 moves: conflict step 1: 21 of 240 runs miss the
+//   optimum, 2: 14, 3: 12 with a longer median; row step 2: 22.)
 // - Tabu: a column that leaves may not come back, and one that enters may not leave, for a
-//   random tenure of kTenure .. kTenure + kTenureSpread - 1 moves, so a plateau move is not
-//   undone at once. A move that is tabu is allowed when it makes the selection feasible and
-//   cheaper than the best (aspiration).
+//   random tenure of kTenure .. kTenure + kTenureSpread - 1 = 1..3 moves, so a plateau move is
+//   not undone at once (tenure 3..5: 15 of 120 runs miss, 1..3: 11, 4..7: 20). A move that is
+//   tabu is allowed when it makes the selection feasible and cheaper than the best (aspiration).
 // - On a feasible state: drop redundant columns (most expensive first), record it, and remove
 //   the column whose removal costs least weighted coverage per unit cost, then search at the
 //   tighter bound (in the unicost case: at |best| - 1, as in RWLS).
 // - Start: the given selection completed by greedy (solvers/greedy.hpp), which respects the
 //   conflicts and so may stop short of feasibility; the search continues from there.
+// - Restart: after kRestartAfter = 2000 moves without a new best (once there is one), weights
+//   back to 1, tabu cleared, and a random selection of mutually non-conflicting columns under
+//   the bound. The moves to the optimum have a heavy tail (a run that finds opt + 1 first can
+//   stay stuck at the tighter bound); restarts cut it (4 hardest instances, 10 seeds, 20000
+//   moves: 3 runs never reach the optimum without, none with, the last after 9805 moves).
+//   Shorter intervals (600, 1000) or restarting before the first solution measured no better;
+//   neither did weight smoothing, resetting the weights at each new best, a focused
+//   neighbourhood (only columns of unsatisfied rows enter), conflicts kept hard (far worse), or
+//   a slack above the bound (far worse).
 //
 // Determinism: random draws only from instances/base/random.hpp with the seed, the clock only
 // stops the search (read every 16 moves), so a move budget gives the same bits on every run.
