@@ -59,14 +59,29 @@
 
 namespace osvp {
 
+// Which search runs (see the header comment of each).
+enum class LocalSearchMethod {
+  kAuto,          // swaps for models with conflicts and at most kSwapSearchMaxColumns columns
+  kRowWeighting,  // this file's RWLS-style search
+  kSwap,          // solvers/swap_search.hpp
+};
+inline constexpr std::int32_t kSwapSearchMaxColumns = 1000;
+
+// What time_limit_seconds and the reported seconds measure. Thread CPU time makes a limit mean
+// the same amount of search on a loaded machine (benchmarks run beside builds); wall time is what
+// a user waiting for a plan cares about.
+enum class LocalSearchClock { kWall, kThreadCpu };
+
 struct LocalSearchOptions {
   double time_limit_seconds = std::numeric_limits<double>::infinity();
+  LocalSearchClock clock = LocalSearchClock::kWall;
   std::int64_t move_budget = -1;  // < 0: no budget
   std::uint64_t seed = 1;
   const std::atomic<bool>* interrupt = nullptr;
   // Stop as soon as a feasible selection of at most this cost is found (e.g. a proved bound).
   double target_objective = -std::numeric_limits<double>::infinity();
   int verbosity = 0;  // 2: every improvement on stderr
+  LocalSearchMethod method = LocalSearchMethod::kAuto;
 };
 
 struct LocalSearchResult {
@@ -87,6 +102,9 @@ struct LocalSearchResult {
   std::string message;      // why no solution was found
 };
 
+// True when improve_by_local_search runs the swap search on this instance.
+bool uses_swap_search(const Instance& instance, LocalSearchMethod method);
+
 // Runs the local search from `start` (may be empty, infeasible or partial; fixed columns are
 // added). Throws InputError if a start column is out of range.
 LocalSearchResult improve_by_local_search(const Instance& instance,
@@ -95,10 +113,16 @@ LocalSearchResult improve_by_local_search(const Instance& instance,
 
 class LocalSearchBackend final : public Backend {
  public:
+  // `defaults` supplies what SolverOptions has no field for (method, clock); solve() takes the
+  // time limit, budget, seed, interrupt and verbosity from its SolverOptions.
+  explicit LocalSearchBackend(LocalSearchOptions defaults = {}) : defaults_(defaults) {}
   [[nodiscard]] std::string name() const override { return "local-search"; }
   [[nodiscard]] bool is_exact() const override { return false; }
   // Uses time_limit_seconds, move_budget, seed, interrupt, verbosity and initial_solution.
   Solution solve(const Instance& model, const SolverOptions& options) override;
+
+ private:
+  LocalSearchOptions defaults_;
 };
 
 }  // namespace osvp

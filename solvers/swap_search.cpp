@@ -1,0 +1,440 @@
+#include "solvers/swap_search.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "solvers/greedy.hpp"
+#include "solvers/search_run.hpp"
+
+namespace osvp {
+namespace {
+
+using local_search_detail::SearchRun;
+
+constexpr std::int64_t kClockInterval = 16;  // moves between two looks at the clock
+constexpr std::int64_t kTenure = 1;          // tabu tenure: kTenure + [0, kTenureSpread)
+constexpr std::uint64_t kTenureSpread = 3;
+constexpr std::int64_t kRestartAfter = 2000;     // moves without a new best before a restart
+constexpr std::int64_t kConflictWeightStep = 2;  // breakout raise of a violated conflict
+
+// One move: remove `out`, add `in`, or both (a swap).
+struct Move {
+  std::optional<ColumnIndex> out, in;
+  std::int64_t score = 0;  // decrease of the weighted penalty
+};
+
+// For every selected column u and every column v, the interaction of the swap (u out, v in)
+// of CoverState::swap_interactions, kept up to date across flips instead of recomputed for every
+// u at every step. Recomputing costs the lengths of u's exactly covered rows for each of the
+// |S| selected columns (35 x 5000 on knot1 alpha 5, a third of the time); a flip changes the
+// exact-cover status of a row only when its coverage crosses demand, and then only the rows of
+// the selected columns of that row change, by +-w_i on the row's columns. Row weights change only
+// on unsatisfied rows (breakout raises them), which are never exactly covered, so they do not
+// touch the interactions; conflict weights do, by the same delta on both orders of the pair.
+// Dense n x n storage: the swap search runs on at most kSwapSearchMaxColumns columns.
+class PairInteractions {
+ public:
+  explicit PairInteractions(const CoverState& state)
+      : state_(state),
+        n_(static_cast<std::size_t>(state.instance().num_columns())),
+        value_(n_ * n_, 0),
+        scratch_(n_, 0) {}
+
+  // Entry v of the row of a selected u: the interaction of the swap (u out, v in).
+  [[nodiscard]] const std::int64_t* of(ColumnIndex u) const { return &value_[offset(u)]; }
+
+  void rebuild() {
+    for (ColumnIndex u : state_.selection()) refresh(u);
+  }
+  // Call right after CoverState::select(j) / deselect(j).
+  void after_select(ColumnIndex j) {
+    const Instance& in = state_.instance();
+    for (RowIndex i : in.matrix.rows_of(j)) {
+      const std::int32_t c = state_.coverage(i), d = in.demand[i];
+      if (c == d) shift_row(i, state_.weight(i));       // became exactly covered
+      if (c == d + 1) shift_row(i, -state_.weight(i));  // was exactly covered
+    }
+    refresh(j);
+  }
+  void after_deselect(ColumnIndex j) {
+    const Instance& in = state_.instance();
+    for (RowIndex i : in.matrix.rows_of(j)) {
+      const std::int32_t c = state_.coverage(i), d = in.demand[i];
+      if (c == d) shift_row(i, state_.weight(i));
+      if (c == d - 1) shift_row(i, -state_.weight(i));
+    }
+  }
+  // Call after CoverState::add_conflict_weight(conflict, delta).
+  void after_conflict_weight(std::int32_t conflict, std::int64_t delta) {
+    const auto& [a, b] = state_.instance().conflicts[static_cast<std::size_t>(conflict)];
+    value_[offset(a) + static_cast<std::size_t>(b.value())] += delta;
+    value_[offset(b) + static_cast<std::size_t>(a.value())] += delta;
+  }
+
+  // Throws std::logic_error if a kept row differs from CoverState::swap_interactions.
+  void check_consistency() {
+    for (ColumnIndex u : state_.selection()) {
+      state_.swap_interactions(u, scratch_);
+      for (ColumnIndex v : index_range<ColumnIndex>(state_.instance().num_columns()))
+        if (!state_.is_selected(v) && scratch_[v] != of(u)[v.value()])
+          throw std::logic_error("swap search: stale pair interaction");
+    }
+  }
+
+ private:
+  [[nodiscard]] std::size_t offset(ColumnIndex u) const {
+    return static_cast<std::size_t>(u.value()) * n_;
+  }
+  void refresh(ColumnIndex u) {
+    state_.swap_interactions(u, scratch_);
+    std::copy(scratch_.begin(), scratch_.end(),
+              value_.begin() + static_cast<std::ptrdiff_t>(offset(u)));
+  }
+  // Row i entered (delta = w_i) or left (delta = -w_i) the exactly covered rows.
+  void shift_row(RowIndex i, std::int64_t delta) {
+    const std::span<const ColumnIndex> columns = state_.instance().matrix.columns_of(i);
+    for (ColumnIndex k : columns) {
+      if (!state_.is_selected(k)) continue;
+      std::int64_t* row = &value_[offset(k)];
+      for (ColumnIndex v : columns) row[v.value()] += delta;
+    }
+  }
+
+  const CoverState& state_;
+  std::size_t n_;
+  std::vector<std::int64_t> value_;
+  ColumnVector<std::int64_t> scratch_;
+};
+
+class SwapSearch : SearchRun {
+ public:
+  SwapSearch(const Instance& instance, const LocalSearchOptions& options)
+      : SearchRun(instance, options),
+        enter_after_(static_cast<std::size_t>(instance.num_columns()), -1),
+        leave_after_(static_cast<std::size_t>(instance.num_columns()), -1),
+        zeros_(static_cast<std::size_t>(instance.num_columns()), 0),
+        pairs_(state_) {}
+
+  LocalSearchResult run(std::span<const ColumnIndex> start) {
+    begin(start);
+    while (!stopped(kClockInterval)) {
+      ++moves_;
+      step();
+#ifndef NDEBUG
+      if (moves_ % 256 == 0) {
+        state_.check_consistency();
+        pairs_.check_consistency();
+      }
+#endif
+    }
+    return result();
+  }
+
+ private:
+  void begin(std::span<const ColumnIndex> start) {
+    state_.assign(start);
+    const GreedyResult greedy = complete_greedily(state_);
+    flips_ += static_cast<std::int64_t>(state_.num_selected());
+    if (!greedy.feasible) message_ = greedy.message;
+    if (state_.is_feasible()) record_best();
+    start_cost_ = best_cost_;
+    pairs_.rebuild();
+  }
+
+  void step() {
+    if (best_ && moves_ - std::max(last_restart_, move_of_best_) >= kRestartAfter) restart();
+    if (state_.is_feasible()) {
+      step_from_feasible();
+      return;
+    }
+    const std::optional<Move> move = best_move();
+    if (!move) {
+      stuck();
+      return;
+    }
+    if (move->score <= 0) raise_weights();
+    if (move->score >= 0) apply(*move);
+  }
+
+  void step_from_feasible() {
+    drop_redundant_columns();
+    record_best();
+    const std::optional<ColumnIndex> k = cheapest_removal();
+    if (!k) {  // only fixed columns are selected, and they are feasible: nothing is cheaper
+      proved_optimal_ = true;
+      stop("optimal");
+      return;
+    }
+    remove(*k);
+  }
+
+  // No move at all: only fixed columns are selected and no column fits under the best cost or
+  // avoids the fixed columns' conflicts, so no cheaper selection exists (or, without a best,
+  // none the search can reach).
+  void stuck() {
+    if (best_) {
+      proved_optimal_ = true;
+      stop("optimal");
+    } else {
+      stop("stuck");
+      message_ =
+          "no solution found: no column can be added without conflicting with a fixed column";
+    }
+  }
+
+  // A fresh start under the best cost: weights back to 1, tabu cleared, and a random selection
+  // of mutually non-conflicting columns (random order, each added if it conflicts with none so
+  // far and keeps the cost under the best).
+  void restart() {
+    last_restart_ = moves_;
+    state_.reset_weights();
+    const std::vector<ColumnIndex> selected = state_.selection();
+    for (ColumnIndex j : selected)
+      if (!fixed_[j]) state_.deselect(j);
+    std::vector<ColumnIndex> order;
+    for (ColumnIndex v : index_range<ColumnIndex>(in_.num_columns()))
+      if (!state_.is_selected(v) && !forbidden_[v]) order.push_back(v);
+    rng_.shuffle(order);
+    for (ColumnIndex v : order)
+      if (state_.conflicts_with_selection(v) == 0 && beats_best(state_.cost() + in_.cost[v]))
+        state_.select(v);
+    flips_ += static_cast<std::int64_t>(selected.size() + state_.selection().size());
+    std::fill(enter_after_.begin(), enter_after_.end(), -1);
+    std::fill(leave_after_.begin(), leave_after_.end(), -1);
+    pairs_.rebuild();
+  }
+
+  // --- choosing the move --------------------------------------------------------------------
+  // The best move over the whole neighbourhood, ties broken uniformly at random: a move that
+  // makes the state feasible (score == penalty, the largest score there is) whether tabu or not
+  // (aspiration), else the best non-tabu move, else (everything tabu) the best move.
+  //
+  // The moves come in blocks (MoveBlocks): the adds, then per leaving column its removal and its
+  // swaps. A first pass keeps only each block's best score (with and without the tabu moves), in
+  // branch-free loops over contiguous arrays; the chosen score's ties are then counted and drawn
+  // by rescoring just the blocks that reach it, so the random stream is read once per step and
+  // nothing is stored per move. Picking on the fly (a compare and a random draw per tie) took
+  // most of the step time.
+  std::optional<Move> best_move() {
+    collect_moves();
+    std::int64_t best_any = kNoScore, best_free = kNoScore;
+    for (std::size_t b = 0; b < blocks_.best_any.size(); ++b) {
+      best_any = std::max(best_any, blocks_.best_any[b]);
+      best_free = std::max(best_free, blocks_.best_free[b]);
+    }
+    if (best_any == kNoScore) return std::nullopt;
+    // score <= penalty always; best_any == penalty means a move reaches feasibility.
+    const bool any = best_any == state_.penalty() || best_free == kNoScore;
+    const std::vector<std::int64_t>& block_best = any ? blocks_.best_any : blocks_.best_free;
+    const std::int64_t target = any ? best_any : best_free;
+    std::uint64_t ties = 0;
+    for_each_move_scoring(target, any, block_best, [&](std::size_t, std::int64_t) { ++ties; });
+    std::uint64_t r = rng_.below(ties);
+    std::optional<Move> chosen;
+    for_each_move_scoring(target, any, block_best, [&](std::size_t b, std::int64_t slot) {
+      if (r-- == 0 && !chosen) chosen = blocks_.move(b, slot, target);
+    });
+    return chosen;
+  }
+
+  static constexpr std::int64_t kNoScore = std::numeric_limits<std::int64_t>::min();
+
+  // The moves of one step. Block 0 holds the adds, block b >= 1 the removal of leaving[b - 1]
+  // (slot -1) and its swaps (slot k for the k-th entering column).
+  struct MoveBlocks {
+    std::vector<ColumnIndex> entering, leaving;
+    std::vector<std::int64_t> best_any, best_free;  // per block; kNoScore: none (that is free)
+
+    [[nodiscard]] Move move(std::size_t b, std::int64_t slot, std::int64_t score) const {
+      Move m;
+      m.score = score;
+      if (b > 0) m.out = leaving[b - 1];
+      if (slot >= 0) m.in = entering[static_cast<std::size_t>(slot)];
+      return m;
+    }
+  };
+
+  // What the scores of block b depend on.
+  struct BlockInput {
+    std::int64_t leave = 0;              // remove score of the leaving column (0: adds)
+    const std::int64_t* pair = nullptr;  // its pair interactions (zeros: adds)
+    double budget = 0;                   // entering columns must cost less
+    bool out_tabu = false;
+  };
+  [[nodiscard]] BlockInput block_input(std::size_t b) const {
+    if (b == 0) return {0, zeros_.data(), budget_above(state_.cost()), false};
+    const ColumnIndex u = blocks_.leaving[b - 1];
+    return {state_.remove_score(u), pairs_.of(u), budget_above(state_.cost() - in_.cost[u]),
+            leave_after_[u] >= moves_};
+  }
+
+  // Calls f(k, score, free_score) for every entering column k of a block: the score of adding it
+  // (block 0) or swapping it in, kNoScore when it does not fit under the budget, and free_score
+  // the same but kNoScore for a tabu move.
+  template <class F>
+  void score_block(const BlockInput& in, F&& f) const {
+    const std::size_t e = blocks_.entering.size();
+    if (!(min_entering_cost_ < in.budget)) return;  // nothing fits
+    const bool all_fit = max_entering_cost_ < in.budget;
+    for (std::size_t k = 0; k < e; ++k) {
+      const std::int64_t s = in.leave + entering_score_[k] + in.pair[entering_index_[k]];
+      const std::int64_t fitting = all_fit || entering_cost_[k] < in.budget ? s : kNoScore;
+      f(k, fitting, in.out_tabu || entering_tabu_[k] ? kNoScore : fitting);
+    }
+  }
+
+  // The entering and leaving columns and every block's best scores.
+  void collect_moves() {
+    collect_entering();
+    blocks_.leaving.clear();
+    for (ColumnIndex u : state_.selection())
+      if (!fixed_[u]) blocks_.leaving.push_back(u);
+    blocks_.best_any.clear();
+    blocks_.best_free.clear();
+    for (std::size_t b = 0; b <= blocks_.leaving.size(); ++b) {
+      const BlockInput in = block_input(b);
+      std::int64_t best_any = b > 0 ? in.leave : kNoScore;
+      std::int64_t best_free = b > 0 && !in.out_tabu ? in.leave : kNoScore;
+      score_block(in, [&](std::size_t, std::int64_t score, std::int64_t free) {
+        best_any = std::max(best_any, score);
+        best_free = std::max(best_free, free);
+      });
+      blocks_.best_any.push_back(best_any);
+      blocks_.best_free.push_back(best_free);
+    }
+  }
+
+  // Calls f(b, slot) for every move scoring `target` (counting tabu moves when `any`), in block
+  // and slot order, rescoring only the blocks whose best reaches it.
+  template <class F>
+  void for_each_move_scoring(std::int64_t target, bool any,
+                             const std::vector<std::int64_t>& block_best, F&& f) const {
+    for (std::size_t b = 0; b < block_best.size(); ++b) {
+      if (block_best[b] != target) continue;
+      const BlockInput in = block_input(b);
+      if (b > 0 && in.leave == target && (any || !in.out_tabu)) f(b, -1);
+      score_block(in, [&](std::size_t k, std::int64_t score, std::int64_t free) {
+        if ((any ? score : free) == target) f(b, static_cast<std::int64_t>(k));
+      });
+    }
+  }
+
+  // The cost an entering column must stay under for a selection of cost `base` plus it to beat
+  // the best (+inf without a best).
+  [[nodiscard]] double budget_above(double base) const {
+    if (!best_) return std::numeric_limits<double>::infinity();
+    return best_cost_ - tolerance_ - base;
+  }
+
+  // The unselected columns that may enter (not forbidden, not alone over the best cost), with
+  // their add score, cost and tabu flag of this step in contiguous arrays.
+  void collect_entering() {
+    blocks_.entering.clear();
+    entering_index_.clear();
+    entering_score_.clear();
+    entering_cost_.clear();
+    entering_tabu_.clear();
+    min_entering_cost_ = std::numeric_limits<double>::infinity();
+    max_entering_cost_ = -std::numeric_limits<double>::infinity();
+    for (ColumnIndex v : index_range<ColumnIndex>(in_.num_columns())) {
+      if (state_.is_selected(v) || forbidden_[v] || !could_fit(v)) continue;
+      blocks_.entering.push_back(v);
+      entering_index_.push_back(v.value());
+      entering_score_.push_back(state_.add_score(v));
+      entering_cost_.push_back(in_.cost[v]);
+      entering_tabu_.push_back(enter_after_[v] >= moves_ ? 1 : 0);
+      min_entering_cost_ = std::min(min_entering_cost_, in_.cost[v]);
+      max_entering_cost_ = std::max(max_entering_cost_, in_.cost[v]);
+    }
+  }
+
+  // In a feasible state: the non-fixed column whose removal loses the least weighted coverage
+  // per unit cost (remove_score = -loss there); ties to the lower index.
+  std::optional<ColumnIndex> cheapest_removal() const {
+    std::optional<ColumnIndex> best;
+    for (ColumnIndex j : state_.selection()) {
+      if (fixed_[j]) continue;
+      if (!best || better_removal(j, *best)) best = j;
+    }
+    return best;
+  }
+  bool better_removal(ColumnIndex a, ColumnIndex b) const {
+    // loss_a / c_a < loss_b / c_b by cross-multiplication (exact for zero costs).
+    const double lhs = static_cast<double>(state_.loss(a)) * in_.cost[b];
+    const double rhs = static_cast<double>(state_.loss(b)) * in_.cost[a];
+    if (lhs != rhs) return lhs < rhs;
+    if (in_.cost[a] != in_.cost[b]) return in_.cost[a] > in_.cost[b];
+    return a < b;
+  }
+
+  // --- applying moves -----------------------------------------------------------------------
+  std::int64_t tenure() {
+    return kTenure + static_cast<std::int64_t>(rng_.below(kTenureSpread));
+  }
+
+  void apply(const Move& m) {
+    if (m.out) remove(*m.out);
+    if (m.in) add(*m.in);
+  }
+
+  void add(ColumnIndex j) {
+    state_.select(j);
+    pairs_.after_select(j);
+    leave_after_[j] = moves_ + tenure();
+    ++flips_;
+  }
+
+  void remove(ColumnIndex k) {
+    state_.deselect(k);
+    pairs_.after_deselect(k);
+    enter_after_[k] = moves_ + tenure();
+    ++flips_;
+  }
+
+  // Redundant: removing the column leaves every row satisfied (loss 0); most expensive first,
+  // ties to the higher index (as greedy's redundancy removal).
+  void drop_redundant_columns() {
+    for (;;) {
+      std::optional<ColumnIndex> best;
+      for (ColumnIndex j : state_.selection()) {
+        if (fixed_[j] || state_.loss(j) != 0) continue;
+        if (!best || in_.cost[j] > in_.cost[*best] || (in_.cost[j] == in_.cost[*best] && j > *best))
+          best = j;
+      }
+      if (!best) return;
+      remove(*best);
+    }
+  }
+
+  void raise_weights() {
+    for (RowIndex i : state_.unsatisfied_rows()) state_.add_weight(i, 1);
+    for (std::int32_t e : state_.violated_conflict_list()) {
+      state_.add_conflict_weight(e, kConflictWeightStep);
+      pairs_.after_conflict_weight(e, kConflictWeightStep);
+    }
+  }
+
+  std::int64_t last_restart_ = 0;
+  ColumnVector<std::int64_t> enter_after_;  // a removed column may not enter up to this move
+  ColumnVector<std::int64_t> leave_after_;  // an added column may not leave up to this move
+  MoveBlocks blocks_;
+  std::vector<std::int32_t> entering_index_;  // column numbers of blocks_.entering
+  std::vector<std::int64_t> entering_score_;  // add scores
+  std::vector<double> entering_cost_;
+  std::vector<std::uint8_t> entering_tabu_;
+  double min_entering_cost_ = 0, max_entering_cost_ = 0;
+  std::vector<std::int64_t> zeros_;  // the pair interactions of an add: none
+  PairInteractions pairs_;
+};
+
+}  // namespace
+
+LocalSearchResult run_swap_search(const Instance& instance, std::span<const ColumnIndex> start,
+                                  const LocalSearchOptions& options) {
+  SwapSearch search(instance, options);
+  return search.run(start);
+}
+
+}  // namespace osvp
