@@ -14,6 +14,7 @@ add_library(osvp_instances STATIC
   formats/read_limits.cpp
   mesh/builtin_shapes.cpp
   mesh/degradation.cpp
+  mesh/mesh_file_guard.cpp
   mesh/mesh_loader.cpp
   mesh/normalization.cpp
   mesh/triangle_mesh.cpp

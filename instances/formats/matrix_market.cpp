@@ -2,9 +2,13 @@
 
 #include <cholmod.h>
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <string_view>
 
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
@@ -44,9 +48,32 @@ struct FreeSparse {
 };
 using SparseOwner = std::unique_ptr<cholmod_sparse, FreeSparse>;
 
-// CHOLMOD allocates what the size line says; check it against the file size first.
-void check_size_line(const std::string& path) {
-  TextReader reader(path);
+bool equals_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::tolower(static_cast<unsigned char>(a[k])) !=
+        std::tolower(static_cast<unsigned char>(b[k])))
+      return false;
+  return true;
+}
+
+// CHOLMOD allocates what the banner and the size line say (a dense "array" file m x n doubles,
+// a coordinate file nnz triplets and max(m, n) workspace), so both are checked first: the banner
+// must declare a coordinate matrix, the size line hold three counts on one line, the nonzeros
+// fit in the rest of the file and the rows stay below kMaxMatrixMarketRows (a row without
+// entries takes no bytes, so the file's length cannot bound them).
+void check_header(TextReader& reader) {
+  if (reader.at_end()) reader.fail("file is empty");
+  if (!equals_ignoring_case(reader.token("the banner"), "%%MatrixMarket"))
+    reader.fail("not a Matrix Market file (the first line must start with %%MatrixMarket)");
+  const std::int64_t banner_line = reader.line();
+  const std::string_view object = reader.token_on_line();
+  const std::string_view format = reader.token_on_line();
+  if (!equals_ignoring_case(object, "matrix") || !equals_ignoring_case(format, "coordinate"))
+    throw InputError(
+        reader.name(), banner_line,
+        "a coverage matrix must be a sparse Matrix Market file (\"matrix coordinate\")");
+  reader.skip_line();
   for (;;) {
     if (reader.at_end()) reader.fail("missing Matrix Market size line");
     const std::string_view first = reader.token_on_line();
@@ -56,11 +83,22 @@ void check_size_line(const std::string& path) {
     }
     std::int64_t rows = 0;
     if (!parse_int64(first, rows) || rows < 0) reader.fail("bad number of rows in the size line");
-    if (rows > 2147483647) reader.fail("too many rows");
+    if (rows > kMaxMatrixMarketRows)
+      reader.fail("the size line claims " + std::to_string(rows) + " rows, more than the limit " +
+                  std::to_string(kMaxMatrixMarketRows));
+    const std::int64_t line = reader.line();
     reader.integer_in("columns", 0, kMaxColumns);
     read_count(reader, "nonzeros", 4);
+    if (reader.line() != line || !reader.token_on_line().empty())
+      throw InputError(reader.name(), line,
+                       "the size line must hold three counts: rows columns nonzeros");
     return;
   }
+}
+
+// A FILE* over a string (CHOLMOD reads only from FILE*).
+std::unique_ptr<std::FILE, int (*)(std::FILE*)> open_memory(const std::string& content) {
+  return {fmemopen(const_cast<char*>(content.data()), content.size(), "r"), &std::fclose};
 }
 
 }  // namespace
@@ -73,7 +111,8 @@ void write_matrix_market(const Instance& instance, const std::string& path) {
       static_cast<std::size_t>(matrix.num_rows()), static_cast<std::size_t>(n),
       static_cast<std::size_t>(matrix.num_nonzeros()), /*sorted=*/1, /*packed=*/1, /*stype=*/0,
       CHOLMOD_PATTERN, cholmod.get());
-  if (a == nullptr) throw InputError(path, 0, "CHOLMOD cannot allocate the matrix: " + cholmod_message);
+  if (a == nullptr)
+    throw InputError(path, 0, "CHOLMOD cannot allocate the matrix: " + cholmod_message);
   const SparseOwner owner(a, FreeSparse{cholmod.get()});
   auto* p = static_cast<int*>(a->p);
   auto* rows = static_cast<int*>(a->i);
@@ -90,15 +129,24 @@ void write_matrix_market(const Instance& instance, const std::string& path) {
 }
 
 Instance read_matrix_market(const std::string& path) {
-  check_size_line(path);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "r"), &std::fclose);
-  if (!f) throw InputError(path, 0, "cannot open");
+  return read_matrix_market_text(path, read_text_file(path));
+}
+
+Instance read_matrix_market_text(const std::string& path, const std::string& content) {
+  {
+    TextReader header(path, content);
+    check_header(header);
+  }
+  const auto f = open_memory(content);
+  if (!f) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
   Cholmod cholmod;
   int mtype = 0;
   void* read = cholmod_read_matrix(f.get(), /*prefer unsymmetric sparse*/ 1, &mtype, cholmod.get());
   if (read == nullptr)
-    throw InputError(path, 0, "not a valid Matrix Market file (CHOLMOD: " +
-                                  (cholmod_message.empty() ? std::string("unreadable") : cholmod_message) + ")");
+    throw InputError(path, 0,
+                     "not a valid Matrix Market file (CHOLMOD: " +
+                         (cholmod_message.empty() ? std::string("unreadable") : cholmod_message) +
+                         ")");
   if (mtype != CHOLMOD_SPARSE) {
     if (mtype == CHOLMOD_DENSE) {
       auto* d = static_cast<cholmod_dense*>(read);
@@ -122,16 +170,21 @@ Instance read_matrix_market(const std::string& path) {
     for (int k = p[j]; k < p[j + 1]; ++k) {
       if (x != nullptr) {
         const double v = a->xtype == CHOLMOD_COMPLEX ? x[2 * k] : x[k];
-        if (v == 0.0) continue;
-        if (v != 1.0 || !std::isfinite(v))
-          throw InputError(path, 0, "entry (" + std::to_string(ri[k] + 1) + ", " + std::to_string(j + 1) +
-                                        ") is not 0 or 1: a coverage matrix is 0/1");
+        const double imaginary = a->xtype == CHOLMOD_COMPLEX   ? x[2 * k + 1]
+                                 : a->xtype == CHOLMOD_ZOMPLEX ? static_cast<const double*>(a->z)[k]
+                                                               : 0.0;
+        if (v == 0.0 && imaginary == 0.0) continue;
+        if (v != 1.0 || imaginary != 0.0)
+          throw InputError(path, 0,
+                           "entry (" + std::to_string(ri[k] + 1) + ", " + std::to_string(j + 1) +
+                               ") is not 0 or 1: a coverage matrix is 0/1");
       }
       rows[static_cast<std::size_t>(ri[k])].emplace_back(j);
     }
   }
   std::string name = path.substr(path.find_last_of('/') + 1);
-  if (const auto dot = name.find_last_of('.'); dot != std::string::npos && dot > 0) name.resize(dot);
+  if (const auto dot = name.find_last_of('.'); dot != std::string::npos && dot > 0)
+    name.resize(dot);
   Instance instance = make_unicost_instance(name, CoverageMatrix::from_rows(n, rows));
   for (RowIndex i : index_range<RowIndex>(m))
     if (instance.matrix.row_size(i) == 0) instance.demand[i] = 0;

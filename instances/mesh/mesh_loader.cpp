@@ -5,9 +5,13 @@
 
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "instances/base/error.hpp"
+#include "instances/base/text_reader.hpp"
+#include "instances/mesh/mesh_file_guard.hpp"
 
 namespace osvp {
 namespace {
@@ -44,10 +48,26 @@ void append_mesh(const aiMesh& in, bool keep_colors, TriangleMesh& out, const st
   for (unsigned f = 0; f < in.mNumFaces; ++f) {
     const aiFace& face = in.mFaces[f];
     if (face.mNumIndices != 3) continue;  // points and lines have no surface
+    // Some importers (PLY, OFF) pass a face's indices through unchecked.
+    for (unsigned k = 0; k < 3; ++k)
+      if (face.mIndices[k] >= in.mNumVertices)
+        throw InputError(path, 0,
+                         "face " + std::to_string(out.triangles.size()) + " refers to vertex " +
+                             std::to_string(face.mIndices[k]) + " of a mesh with " +
+                             std::to_string(in.mNumVertices) + " vertices");
     out.triangles.push_back({base + static_cast<std::int32_t>(face.mIndices[0]),
                              base + static_cast<std::int32_t>(face.mIndices[1]),
                              base + static_cast<std::int32_t>(face.mIndices[2])});
   }
+}
+
+// The first bytes of a file (enough to recognize an OFF or PLY header).
+std::string file_head(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) return "";
+  std::string head(64, '\0');
+  head.resize(std::fread(head.data(), 1, head.size(), f.get()));
+  return head;
 }
 
 }  // namespace
@@ -55,6 +75,8 @@ void append_mesh(const aiMesh& in, bool keep_colors, TriangleMesh& out, const st
 TriangleMesh load_mesh(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "no such file");
+  if (counted_mesh_format(path, file_head(path)) != CountedMeshFormat::kNone)
+    check_mesh_counts(path, read_text_file(path));
   Assimp::Importer importer;
   // Only positions and colours are used; dropping the rest keeps big files cheap.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,

@@ -14,8 +14,10 @@
 
 namespace osvp {
 
-// Throws InputError naming `path` if the file cannot be read (with assimp's message), has no
-// triangle of positive area, or has a NaN or infinite coordinate.
+// Throws InputError naming `path` if the file cannot be read (with assimp's message), claims more
+// elements in its header than it holds (OFF, PLY: mesh_file_guard.hpp, checked before assimp
+// allocates them), has a face index out of range, no triangle of positive area, or a NaN or
+// infinite coordinate.
 TriangleMesh load_mesh(const std::string& path);
 
 }  // namespace osvp

@@ -172,6 +172,10 @@ std::vector<Eigen::Vector3d> ViewSpace::positions() const {
 
 std::vector<Eigen::Vector3d> read_view_directions(const std::string& path, double tolerance) {
   TextReader reader(path);
+  return read_view_directions(reader, tolerance);
+}
+
+std::vector<Eigen::Vector3d> read_view_directions(TextReader& reader, double tolerance) {
   std::vector<Eigen::Vector3d> out;
   while (true) {
     reader.skip_comments();
@@ -182,7 +186,7 @@ std::vector<Eigen::Vector3d> read_view_directions(const std::string& path, doubl
     for (int a = 1; a < 3; ++a) {
       v[a] = reader.finite_double("a coordinate");
       if (reader.line() != line)
-        throw InputError(path, line, "expected three coordinates on the line");
+        throw InputError(reader.name(), line, "expected three coordinates on the line");
     }
     if (!reader.token_on_line().empty()) reader.fail("expected three coordinates on the line");
     const double norm = v.norm();
@@ -194,7 +198,7 @@ std::vector<Eigen::Vector3d> read_view_directions(const std::string& path, doubl
                   " < 0 (not on the upper hemisphere)");
     out.push_back(v / norm);
   }
-  if (out.empty()) throw InputError(path, 0, "no view directions");
+  if (out.empty()) throw InputError(reader.name(), 0, "no view directions");
   return out;
 }
 

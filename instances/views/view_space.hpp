@@ -19,6 +19,8 @@
 
 namespace osvp {
 
+class TextReader;
+
 struct ViewSpace {
   std::vector<Eigen::Vector3d> directions;  // unit vectors, z >= 0
   double radius = 3;                        // object units
@@ -31,6 +33,8 @@ struct ViewSpace {
 // finite, of unit length within `tolerance` (the authors' files have six decimals) and have
 // z >= 0; they are then normalized. Throws InputError with file and line.
 std::vector<Eigen::Vector3d> read_view_directions(const std::string& path, double tolerance = 1e-4);
+// The same from an open reader (tests and the fuzz target read from memory).
+std::vector<Eigen::Vector3d> read_view_directions(TextReader& reader, double tolerance = 1e-4);
 
 // Smallest angle between two of the directions, in degrees (180 for fewer than two).
 double min_angular_separation_degrees(const std::vector<Eigen::Vector3d>& directions);

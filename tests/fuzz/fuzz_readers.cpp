@@ -1,15 +1,24 @@
 // libFuzzer targets for every reader. Each is built from this file with OSVP_FUZZ_TARGET set to
-// one reader; a reader may reject its input only with InputError (any other exception, a crash,
-// a leak, a hang or a huge allocation is a bug).
+// one reader's name (tests/fuzz/CMakeLists.txt lists them); a reader may reject its input only
+// with InputError (any other exception, a crash, a leak, a hang or a huge allocation is a bug).
+//
+// To add a reader: one entry in kReaders below, its name in the CMake list and in
+// scripts/fuzz.sh, and a few small seed files in tests/fuzz/corpus/<name>/.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <string_view>
 
+#include "analysis/capture/transforms_json.hpp"
 #include "analysis/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"
+#include "instances/formats/matrix_market.hpp"
 #include "instances/formats/native_format.hpp"
 #include "instances/formats/orlib_format.hpp"
+#include "instances/views/view_space.hpp"
 
 #ifndef OSVP_FUZZ_TARGET
 #error "define OSVP_FUZZ_TARGET"
@@ -17,25 +26,64 @@
 
 namespace {
 
-void read(const std::string& text) {
-  using namespace osvp;
-  const std::string target = OSVP_FUZZ_TARGET;
-  if (target == "solution_json") {
-    (void)solution_from_json(parse_json_text(text, "fuzz"), "fuzz");
-    return;
-  }
-  TextReader reader("fuzz", text);
-  if (target == "native") (void)read_native_instance(reader);
-  if (target == "orlib_rows") (void)read_orlib_rows(reader);
-  if (target == "orlib_rail") (void)read_orlib_rail(reader);
-  if (target == "steiner") (void)read_steiner(reader);
+using namespace osvp;
+
+struct Reader {
+  std::string_view name;
+  void (*read)(const std::string& text);
+};
+
+TextReader reader_of(const std::string& text) {
+  return TextReader("fuzz", text);
+}
+
+constexpr Reader kReaders[] = {
+    {"native",
+     [](const std::string& t) {
+       auto r = reader_of(t);
+       (void)read_native_instance(r);
+     }},
+    {"orlib_rows",
+     [](const std::string& t) {
+       auto r = reader_of(t);
+       (void)read_orlib_rows(r);
+     }},
+    {"orlib_rail",
+     [](const std::string& t) {
+       auto r = reader_of(t);
+       (void)read_orlib_rail(r);
+     }},
+    {"steiner",
+     [](const std::string& t) {
+       auto r = reader_of(t);
+       (void)read_steiner(r);
+     }},
+    {"matrix_market", [](const std::string& t) { (void)read_matrix_market_text("fuzz", t); }},
+    {"view_file",
+     [](const std::string& t) {
+       auto r = reader_of(t);
+       (void)read_view_directions(r);
+     }},
+    {"solution_json",
+     [](const std::string& t) { (void)solution_from_json(parse_json_text(t, "fuzz"), "fuzz"); }},
+    {"transforms_json",
+     [](const std::string& t) { (void)transforms_from_json(parse_json_text(t, "fuzz"), "fuzz"); }},
+    // The study file reader (osvp study) is added here when it lands.
+};
+
+const Reader& chosen_reader() {
+  for (const Reader& r : kReaders)
+    if (r.name == OSVP_FUZZ_TARGET) return r;
+  std::fprintf(stderr, "fuzz target '%s' has no reader in fuzz_readers.cpp\n", OSVP_FUZZ_TARGET);
+  std::abort();
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const Reader& reader = chosen_reader();
   try {
-    read(std::string(reinterpret_cast<const char*>(data), size));
+    reader.read(std::string(reinterpret_cast<const char*>(data), size));
   } catch (const osvp::InputError&) {
   }
   return 0;
