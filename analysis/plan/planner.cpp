@@ -105,6 +105,8 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
 
   InstanceBuildOptions build;
   build.mesh = options.mesh;
+  build.mesh_data = options.mesh_data;
+  build.name = options.name;
   build.mesh_rotation = options.mesh_rotation;
   build.views = options.views;
   build.grid = options.grid;
@@ -131,6 +133,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
     SolverOptions so;
     so.time_limit_seconds = options.time_limit_seconds;
     so.seed = options.seed;
+    so.move_budget = options.move_budget;
     so.interrupt = interrupt;
     if (options.beta) {
       f.beta = *options.beta;
