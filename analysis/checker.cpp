@@ -45,7 +45,9 @@ Verdict check_selection(const Instance& instance, std::span<const ColumnIndex> c
 }
 
 Verdict check_solution(const Instance& instance, const Solution& solution) {
-  const std::string who = "back end '" + solution.backend + "' ";
+  // A solution read from a file need not name its back end (osvp verify).
+  const std::string who = solution.backend.empty() ? std::string("the solution ")
+                                                   : "back end '" + solution.backend + "' ";
   if (!has_solution(solution.status)) {
     if (!solution.columns.empty())
       return violation(who + "reports '" + status_name(solution.status) + "' but lists a selection");
@@ -55,7 +57,7 @@ Verdict check_solution(const Instance& instance, const Solution& solution) {
     return {};
   }
   Verdict feasible = check_selection(instance, solution.columns);
-  if (!feasible.ok) return violation(who + "returned an infeasible selection: " + feasible.problem);
+  if (!feasible.ok) return violation(who + "selects an infeasible set: " + feasible.problem);
   double objective = 0;
   for (ColumnIndex j : solution.columns) objective += instance.cost[j];
   if (std::abs(objective - solution.objective) > objective_tolerance(objective))

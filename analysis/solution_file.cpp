@@ -51,6 +51,11 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     const std::int64_t line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte > 0 ? byte - 1 : 0), '\n');
     std::string what = e.what();
     if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+    // nlohmann names the position after the last byte read ("line 3, column 1" past a final
+    // newline); the line above is the one that holds the problem, so drop its position.
+    if (const auto at = what.find(" at line "); at != std::string::npos)
+      if (const auto colon = what.find(':', at); colon != std::string::npos)
+        what.erase(at, colon - at);
     throw InputError(source, line, "invalid JSON: " + what);
   }
 }

@@ -92,6 +92,13 @@ int exit_code_for(const Solution& s) {
   return exit_code::kInternalError;
 }
 
+// A failing solve says why on stderr in one line, whatever stdout holds (summary or JSON).
+void report_no_solution(const std::string& instance, const Solution& s) {
+  if (has_solution(s.status)) return;
+  std::cerr << "osvp: solve: " << instance << ": " << status_name(s.status)
+            << (s.message.empty() ? "" : " (" + s.message + ")") << "\n";
+}
+
 }  // namespace
 
 template <class Args>
@@ -146,6 +153,9 @@ void run_beta_search(const Args& args, CommandContext& context) {
   }
   context.exit_code = result.found ? exit_code_for(result.solution)
                                    : (result.decided && !result.heuristic ? exit_code::kInfeasible : exit_code::kNoSolution);
+  if (!result.found)
+    std::cerr << "osvp: solve: " << args.instance << ": no feasible beta found"
+              << (result.note.empty() ? "" : " (" + result.note + ")") << "\n";
 }
 
 void add_solve_command(CLI::App& app, CommandContext& context) {
@@ -203,6 +213,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
         print_solution_summary(model, solution, result.presolve, std::cout);
       }
       context.exit_code = exit_code_for(solution);
+      report_no_solution(args->instance, solution);
     };
   });
 }

@@ -57,7 +57,7 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
   PlanOptions& o = args->options;
   CLI::App* cmd = app.add_subcommand("plan", "plan views and the path for a prior mesh (default: a built-in mug)");
   cmd->add_option("mesh", args->mesh, "prior mesh (any format assimp reads) or builtin:NAME")->capture_default_str();
-  cmd->add_option("--out", args->out, "output directory (default osvp-out/<object>)");
+  cmd->add_option("-o,--out", args->out, "output directory (default osvp-out/<object>)");
   cmd->add_option("--alpha", o.alpha, "views required per surface voxel")->capture_default_str();
   cmd->add_option("--beta", args->beta, "fixed distance-constraint beta (no search)");
   cmd->add_option("--beta-search", args->beta_search, "grid (paper: 0, 1.0, ..., 9.9) or exact (breakpoints)")->capture_default_str();

@@ -233,12 +233,18 @@ void add_study_command(CLI::App& app, CommandContext& context) {
                    static_cast<std::int64_t>(all.size()));
         return;
       }
+      // The output's temporary file is created before the first run, so an unwritable -o fails
+      // at once instead of after hours of runs; it is renamed into place only when complete.
+      AtomicFile out(a->out);
       auto progress = std::make_shared<StudyProgress>(spec);
       options.on_start = [progress](std::int64_t runs) { progress->start(runs); };
       options.on_run_done = [progress](const RunReport& r) { progress->report(r); };
       const StudyResult result = run_study(spec, options);
       throw_if_interrupted(context);
-      write_file_atomically(a->out, csv_text(result.header, result.rows));
+      const std::string csv = csv_text(result.header, result.rows);
+      if (std::fwrite(csv.data(), 1, csv.size(), out.file()) != csv.size())
+        throw InputError(a->out, 0, "cannot write");
+      out.commit();
       std::cout << "wrote " << a->out << ": " << result.rows.size() << " runs";
       if (options.shard)
         std::cout << " (shard " << options.shard->index << "/" << options.shard->count << " of "

@@ -8,6 +8,7 @@
 #include "analysis/checker.hpp"
 #include "formulations/formulation.hpp"
 #include "instances/base/error.hpp"
+#include "instances/base/number_format.hpp"
 #include "instances/base/random.hpp"
 #include "instances/views/view_space.hpp"
 #include "solvers/backend.hpp"
@@ -42,8 +43,14 @@ void check_options(const PlanOptions& o) {
   if (o.initial_view.z() < 0) throw InputError("--initial-view must lie on the upper hemisphere (z >= 0)");
   if (o.beta && (!(*o.beta >= 0) || !std::isfinite(*o.beta))) throw InputError("--beta must be a finite number >= 0");
   if (!(o.time_limit_seconds > 0)) throw InputError("--time-limit must be positive");
+  if (!(o.total_time_limit_seconds > 0)) throw InputError("--total-time-limit must be positive");
+  if (!(o.view_radius > 0) || !std::isfinite(o.view_radius))
+    throw InputError("--view-radius must be positive and finite, got " +
+                     format_double(o.view_radius));
   if (!(o.obstacle_radius > 0) || o.obstacle_radius >= o.view_radius)
-    throw InputError("the obstacle radius must be positive and smaller than the view radius");
+    throw InputError("--obstacle-radius " + format_double(o.obstacle_radius) +
+                     " must be positive and smaller than the view radius " +
+                     format_double(o.view_radius));
   if (o.planner != PlannerKind::kOptimized && o.count < 1) throw InputError("--count must be at least 1 for a baseline planner");
 }
 
@@ -162,9 +169,21 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.beta = plan.search->beta;
     }
     check_interrupt(interrupt);
+    // A filter that keeps no voxel leaves nothing to plan for: the "plan" would be the start view
+    // alone, optimal for an empty model, which is never what was asked.
+    if (plan.model->model.num_rows() == 0)
+      throw InputError("the row filter keeps none of the " + std::to_string(raw.num_rows()) +
+                       " voxels (filter " + row_filter_name(options.row_filter) +
+                       (options.row_filter == RowFilter::kPaperCompatible
+                            ? ", threshold " + std::to_string(options.filter_threshold)
+                            : std::string()) +
+                       ", " + std::to_string(raw.num_columns()) +
+                       " candidate views): nothing to cover; use more views or another --filter");
     if (!has_solution(plan.solution->status)) {
-      throw InputError(std::string("no feasible plan at beta ") + std::to_string(plan.beta) + ": " +
-                       (plan.solution->status == SolveStatus::kInfeasible ? "proved infeasible" : plan.solution->message));
+      throw InputError(std::string("no feasible plan at beta ") + format_double(plan.beta) + ": " +
+                       (plan.solution->status == SolveStatus::kInfeasible
+                            ? "proved infeasible"
+                            : plan.solution->message));
     }
     for (ColumnIndex j : plan.solution->columns) candidates.push_back(j.value());
   } else if (options.planner == PlannerKind::kRandom) {

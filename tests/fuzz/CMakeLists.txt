@@ -1,9 +1,8 @@
 # libFuzzer targets (configure with the `fuzz` preset: clang-14, OSVP_FUZZ=ON).
 # The libraries are instrumented for coverage (fuzzer-no-link) and checked by ASan + UBSan.
-# One target per reader of fuzz_readers.cpp; scripts/fuzz.sh runs the same list (add the study
-# file reader to both when it lands).
+# One target per reader of fuzz_readers.cpp; scripts/fuzz.sh runs every fuzz_* built here.
 set(OSVP_FUZZ_TARGETS native orlib_rows orlib_rail steiner matrix_market view_file solution_json
-    transforms_json)
+    transforms_json study)
 foreach(target ${OSVP_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_readers.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE OSVP_FUZZ_TARGET="${target}")

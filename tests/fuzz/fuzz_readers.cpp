@@ -13,6 +13,7 @@
 
 #include "analysis/capture/transforms_json.hpp"
 #include "analysis/solution_file.hpp"
+#include "analysis/study/study_spec.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/formats/matrix_market.hpp"
@@ -68,7 +69,16 @@ constexpr Reader kReaders[] = {
      [](const std::string& t) { (void)solution_from_json(parse_json_text(t, "fuzz"), "fuzz"); }},
     {"transforms_json",
      [](const std::string& t) { (void)transforms_from_json(parse_json_text(t, "fuzz"), "fuzz"); }},
-    // The study file reader (osvp study) is added here when it lands.
+    // The study file reader: parse, read the keys (line numbers come from the text), and write
+    // the canonical form back (its identity). Object paths are resolved against the folder of
+    // "fuzz/study.json", which does not exist, so file objects end in "no such file" and the
+    // interesting inputs are builtin:NAME objects with every other key.
+    {"study",
+     [](const std::string& t) {
+       const StudySource source{"fuzz/study.json", t, {}};
+       const StudySpec spec = study_spec_from_json(parse_json_text(t, source.file), source);
+       (void)study_id(spec);
+     }},
 };
 
 const Reader& chosen_reader() {
