@@ -188,6 +188,9 @@ const CatalogueCase kCases[] = {
      "osvp: error: {D}/unknown_key.json:3: colour: unknown key (known: objects, alphas, beta_modes, solvers, planners, seeds, count, time_limit, total_time_limit, move_budget, views, grid, view_radius, object_radius, visibility, filter, filter_threshold, initial_view, presolve, optimal_probes, edge_model, obstacle_radius, pattern, instance_filter, instance_demands, evaluate)", "{D}/out.csv"},
     {"study_broken_json", "study {D}/broken.json -o {D}/out.csv", 1,
      "osvp: error: {D}/broken.json:2: invalid JSON: parse error: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal", "{D}/out.csv"},
+    {"study_huge_grid", "study --objects builtin:sphere --alphas 1-100000 --seeds 1-100000 -o {D}/out.csv", 1,
+     "osvp: error: the study grid has 1e+10 runs (objects x alphas x beta modes x solvers x planners x seeds), more than the limit 10000000",
+     "{D}/out.csv"},
     // Flags and parameters.
     {"alpha_above_view_count", "plan {D}/tetra.off --filter none --alpha 50 {P} -o {D}/plan", 1,
      "osvp: error: instance tetra: alpha 50 exceeds the number of columns that cover 66 kept rows (e.g. row 0, covered by 8), so the model would be infeasible; use the 'stated' row filter (--filter stated) to drop rows covered by fewer than alpha columns",

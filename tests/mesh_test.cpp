@@ -158,6 +158,30 @@ TEST(MeshLoader, BadFilesGiveOneLineErrorsNamingThem) {
             dir.file("inf.off") + ": vertex 2 has a NaN or infinite coordinate");
 }
 
+// Memory guards: OFF and PLY headers are checked against the file before assimp allocates what
+// they claim (instances/mesh/mesh_file_guard.hpp); 10^12 elements in a few bytes is an error.
+TEST(MeshLoader, HugeCountsAreRejectedBeforeAllocation) {
+  TempDir dir;
+  const std::string ply_header =
+      "ply\nformat %s 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n";
+  auto ply = [&](const char* format) {
+    char text[512];
+    std::snprintf(text, sizeof text, ply_header.c_str(), format);
+    return std::string(text);
+  };
+  testing::write_text(dir.file("huge.off"), "OFF\n1000000000000 1000000000000 0\n0 0 0\n");
+  testing::write_text(dir.file("ascii.ply"), ply("ascii") + "0 0 0\n");
+  testing::write_text(dir.file("binary.ply"), ply("binary_little_endian") + std::string(12, '\0'));
+  for (const char* name : {"huge.off", "ascii.ply", "binary.ply"}) {
+    const std::string e = load_error(dir.file(name));
+    EXPECT_EQ(e.rfind(dir.file(name) + ":", 0), 0u) << e;
+    EXPECT_NE(e.find("1000000000000"), std::string::npos) << e;
+    EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(Normalization, CentresOnTheMeanVertexAndScalesToRadiusOne) {
   TriangleMesh mesh = make_box({2, 2, 2}, 1);  // 8 corners at (+-1, +-1, +-1)
   for (auto& v : mesh.vertices) v = 5.0 * v + Eigen::Vector3d(1, 2, 3);

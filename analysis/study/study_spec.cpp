@@ -85,6 +85,9 @@ std::vector<std::int64_t> parse_integer_list(const std::string& text, const std:
 
 namespace {
 
+// Far above any study anyone runs (the paper's grid is a few thousand runs).
+constexpr std::int64_t kMaxStudyRuns = 10000000;
+
 // The 1-based line where `"key"` followed by ':' first appears in `text` (0 if not found).
 std::int64_t line_of_key(const std::string& text, const std::string& key) {
   const std::string quoted = "\"" + key + "\"";
@@ -366,6 +369,15 @@ void read_axes(const SpecReader& r, StudySpec& spec) {
   if (spec.matched_count && !ours && spec.planners.size() > 0)
     r.fail(r.has("count") ? "count" : "planners",
            "baselines at matched view counts need the planner ours (or give a fixed count)");
+  // Memory guard: the grid is expanded into a vector of runs, so a product of long axes
+  // ("alphas": "1-100000" with as many seeds) is refused before anything is allocated.
+  const double runs = static_cast<double>(spec.objects.size()) * spec.alphas.size() *
+                      spec.beta_modes.size() * spec.solvers.size() * spec.planners.size() *
+                      spec.seeds.size();
+  if (runs > kMaxStudyRuns)
+    throw InputError("the study grid has " + format_double(runs) + " runs (objects x alphas x " +
+                     "beta modes x solvers x planners x seeds), more than the limit " +
+                     std::to_string(kMaxStudyRuns));
 }
 
 void read_parameters(const SpecReader& r, StudySpec& spec) {
