@@ -100,7 +100,8 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
     std::string list;
     for (const auto& b : unknown_betas) list += (list.empty() ? "" : ", ") + b;
     result.note = "probes without a solution or proof (time limit) at beta " + list +
-                  ": the beta found is feasible but may not be the largest";
+                  (best ? ": the beta found is feasible but may not be the largest"
+                        : ": no feasible beta found, none proved infeasible");
   }
   if (result.heuristic)
     result.note += std::string(result.note.empty() ? "" : "; ") +

@@ -12,5 +12,6 @@ add_library(osvp_solvers STATIC
   lp/lp_ipopt.cpp
   lp/lp_rounding.cpp
   postsolve.cpp
+  child_process.cpp
 )
 target_link_libraries(osvp_solvers PUBLIC osvp_formulations PRIVATE PkgConfig::CBC PkgConfig::IPOPT)

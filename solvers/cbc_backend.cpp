@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/child_process.hpp"
 #include "solvers/deadline.hpp"
 
 namespace osvp {
@@ -57,7 +58,9 @@ ColumnMajorModel column_major(const Instance& in) {
 
 std::string cbc_version() { return Cbc_getVersion(); }
 
-Solution CbcBackend::solve(const Instance& in, const SolverOptions& options) {
+namespace {
+
+Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
   const Deadline clock(options.time_limit_seconds, options.interrupt);
   const ColumnMajorModel cm = column_major(in);
   std::unique_ptr<Cbc_Model, DeleteModel> model(Cbc_newModel());
@@ -86,7 +89,7 @@ Solution CbcBackend::solve(const Instance& in, const SolverOptions& options) {
   Cbc_solve(cbc);
 
   Solution s;
-  s.backend = name();
+  s.backend = "cbc";
   s.seed = options.seed;
   s.options = {{"threads", std::to_string(std::max(1, options.threads))},
                {"time_limit", std::to_string(options.time_limit_seconds)}};
@@ -119,6 +122,19 @@ Solution CbcBackend::solve(const Instance& in, const SolverOptions& options) {
   if (Cbc_isSecondsLimitReached(cbc) && s.status == SolveStatus::kFeasible) s.message = "time limit reached";
   s.set_statistic("nodes", Cbc_getNodeCount(cbc));
   s.set_statistic("lp_iterations", Cbc_getIterationCount(cbc));
+  s.seconds = clock.elapsed();
+  return s;
+}
+
+}  // namespace
+
+Solution CbcBackend::solve(const Instance& in, const SolverOptions& options) {
+  const Deadline clock(options.time_limit_seconds, options.interrupt);
+  if (!std::isfinite(options.time_limit_seconds) && options.interrupt == nullptr)
+    return solve_with_cbc(in, options);
+  Solution s = solve_in_child([&] { return solve_with_cbc(in, options); }, clock, "CBC");
+  s.backend = name();
+  s.seed = options.seed;
   s.seconds = clock.elapsed();
   return s;
 }

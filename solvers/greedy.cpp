@@ -39,7 +39,7 @@ void remove_redundant_columns(CoverState& state) {
     if (state.loss(j) == 0) state.deselect(j);
 }
 
-GreedyResult complete_greedily(CoverState& state) {
+GreedyResult complete_greedily(CoverState& state, const Deadline* deadline) {
   const Instance& in = state.instance();
   for (ColumnIndex j : in.fixed_columns)
     if (!state.is_selected(j)) state.select(j);
@@ -48,7 +48,14 @@ GreedyResult complete_greedily(CoverState& state) {
     const std::int64_t g = state.gain(j);
     if (g > 0 && allowed(state, j)) queue.push({in.cost[j] / static_cast<double>(g), g, j});
   }
+  std::int64_t steps = 0;
   while (!state.unsatisfied_rows().empty() && !queue.empty()) {
+    // The clock is read every 1024 steps (a few microseconds apart).
+    if (deadline != nullptr && ++steps % 1024 == 0 && deadline->expired()) {
+      GreedyResult stopped;
+      stopped.message = deadline->interrupted() ? "interrupted" : "time limit";
+      return stopped;
+    }
     Candidate top = queue.top();
     queue.pop();
     if (!allowed(state, top.column)) continue;
@@ -84,7 +91,7 @@ GreedyResult complete_greedily(CoverState& state) {
 Solution GreedyBackend::solve(const Instance& model, const SolverOptions& options) {
   const Deadline clock(options.time_limit_seconds, options.interrupt);
   CoverState state(model);
-  GreedyResult greedy = complete_greedily(state);
+  GreedyResult greedy = complete_greedily(state, &clock);
   Solution s;
   s.backend = name();
   s.seed = options.seed;

@@ -13,6 +13,7 @@
 
 #include "solvers/backend.hpp"
 #include "solvers/cover_state.hpp"
+#include "solvers/deadline.hpp"
 
 namespace osvp {
 
@@ -24,8 +25,11 @@ struct GreedyResult {
 };
 
 // Completes the selection in `state` greedily (columns already selected stay) and removes
-// redundant non-fixed columns. Uses the state's row weights as coverage values.
-GreedyResult complete_greedily(CoverState& state);
+// redundant non-fixed columns. Uses the state's row weights as coverage values. With a
+// `deadline`, it gives up when the deadline expires (or Ctrl-C) before the cover is complete
+// (not feasible, message "time limit" or "interrupted"): one pass takes ~0.1 s on rail507, so
+// only a tiny limit stops it.
+GreedyResult complete_greedily(CoverState& state, const Deadline* deadline = nullptr);
 
 // Removes redundant selected non-fixed columns, most expensive first (ties: higher index first).
 void remove_redundant_columns(CoverState& state);

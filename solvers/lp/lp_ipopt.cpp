@@ -11,11 +11,14 @@
 #include <exception>
 
 #include "instances/base/number_format.hpp"
+#include "solvers/child_process.hpp"
 #include "solvers/deadline.hpp"
 #include "solvers/lp/lp_rounding.hpp"
 
 namespace osvp {
 namespace {
+
+constexpr double kLpShareOfTimeLimit = 0.7;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kIpoptInfinity = 1e20;  // beyond Ipopt's nlp_{lower,upper}_bound_inf (1e19)
@@ -384,6 +387,89 @@ void run_ipopt(const Instance& model, const FreeLp& lp, const LpOptions& options
   }
 }
 
+// Ipopt on the free LP (with the relaxed-bounds fallback), its iterate mapped onto the model.
+void solve_free_lp(const Instance& model, const FreeLp& lp, const LpOptions& options,
+                   const Deadline& deadline, LpRelaxationResult& result) {
+  IpoptOutcome outcome;
+  result.ipopt_runs = 1;
+  run_ipopt(model, lp, options, deadline, kExactBounds, outcome, result);
+  if (ipopt_gave_up(outcome)) {
+    ++result.ipopt_runs;
+    outcome = IpoptOutcome();
+    run_ipopt(model, lp, options, deadline, kIpoptDefaultRelaxation, outcome, result);
+  }
+  classify(outcome, deadline, result);
+  map_back(model, lp, outcome, result);
+  result.iterations = outcome.iterations;
+}
+
+// What solve_free_lp sets, through the child's pipe.
+std::string encode_free_lp(const LpRelaxationResult& r) {
+  ByteWriter w;
+  w.put(static_cast<std::int32_t>(r.status));
+  w.put_string(r.message);
+  w.put_vector(r.x.raw());
+  w.put_vector(r.row_duals.raw());
+  w.put_vector(r.conflict_duals);
+  w.put(r.ipopt_objective);
+  w.put(r.iterations);
+  w.put(r.ipopt_runs);
+  return w.take();
+}
+
+void decode_free_lp(const std::string& bytes, LpRelaxationResult& r) {
+  ByteReader in(bytes);
+  const auto status = in.get<std::int32_t>();
+  if (status < 0 || status > static_cast<std::int32_t>(LpStatus::kFailed))
+    throw std::runtime_error("malformed result from the Ipopt process");
+  r.status = static_cast<LpStatus>(status);
+  r.message = in.get_string();
+  r.x.raw() = in.get_vector<double>();
+  r.row_duals.raw() = in.get_vector<double>();
+  r.conflict_duals = in.get_vector<double>();
+  r.ipopt_objective = in.get<double>();
+  r.iterations = in.get<std::int32_t>();
+  r.ipopt_runs = in.get<std::int32_t>();
+}
+
+// Ipopt in a child process (solvers/child_process.hpp): its set-up (a first sparse factorization,
+// ~15 s on rail507) looks at no clock and cannot be stopped from outside, so the child is killed
+// at the deadline plus a small grace. Killed, the LP has no iterate: x is the box (fixed columns 1,
+// the rest 0), the multipliers are 0 (their Lagrangian bound, the fixed cost, stays valid) and the
+// status is "stopped".
+void solve_free_lp_in_child(const Instance& model, const FreeLp& lp, const LpOptions& options,
+                            const Deadline& deadline, LpRelaxationResult& result) {
+  const ChildOutcome child = run_in_child(
+      [&] {
+        solve_free_lp(model, lp, options, deadline, result);
+        return encode_free_lp(result);
+      },
+      deadline, child_grace_seconds(deadline));
+  if (child.kind == ChildOutcome::Kind::kFinished) {
+    decode_free_lp(child.bytes, result);
+    if (result.x.size() != model.num_columns() || result.row_duals.size() != model.num_rows() ||
+        result.conflict_duals.size() != model.conflicts.size())
+      throw std::runtime_error("malformed result from the Ipopt process");
+    return;
+  }
+  IpoptOutcome none;  // not finalized: map_back sets the box point and leaves the duals at 0
+  map_back(model, lp, none, result);
+  result.ipopt_runs = 1;
+  switch (child.kind) {
+    case ChildOutcome::Kind::kTimedOut:
+      result.status = LpStatus::kStopped;
+      result.message = "time limit (Ipopt did not stop in time and was stopped)";
+      break;
+    case ChildOutcome::Kind::kInterrupted:
+      result.status = LpStatus::kStopped;
+      result.message = "interrupted";
+      break;
+    default:
+      result.status = LpStatus::kFailed;
+      result.message = "Ipopt failed: " + child.message;
+  }
+}
+
 }  // namespace
 
 double lagrangian_bound(const Instance& model, const RowVector<double>& row_duals,
@@ -449,25 +535,21 @@ LpRelaxationResult solve_lp_relaxation(const Instance& model, const LpOptions& o
   result.x.assign(static_cast<std::size_t>(model.num_columns()), 0.0);
   result.row_duals.assign(static_cast<std::size_t>(model.num_rows()), 0.0);
   result.conflict_duals.assign(model.conflicts.size(), 0.0);
-  IpoptOutcome outcome;
-  result.ipopt_runs = 1;
   if (lp.rows.empty() && lp.conflicts.empty()) {
     // Nothing to cover beyond the fixed columns: x = 0 on free columns is optimal (costs >= 0).
+    IpoptOutcome outcome;
+    result.ipopt_runs = 1;
     outcome.finalized = true;
     outcome.status = Ipopt::SUCCESS;
     outcome.x.assign(lp.columns.size(), 0.0);
     outcome.objective = 0;
+    classify(outcome, deadline, result);
+    map_back(model, lp, outcome, result);
+  } else if (std::isfinite(options.time_limit_seconds) || options.interrupt != nullptr) {
+    solve_free_lp_in_child(model, lp, options, deadline, result);
   } else {
-    run_ipopt(model, lp, options, deadline, kExactBounds, outcome, result);
-    if (ipopt_gave_up(outcome)) {
-      ++result.ipopt_runs;
-      outcome = IpoptOutcome();
-      run_ipopt(model, lp, options, deadline, kIpoptDefaultRelaxation, outcome, result);
-    }
+    solve_free_lp(model, lp, options, deadline, result);
   }
-  classify(outcome, deadline, result);
-  map_back(model, lp, outcome, result);
-  result.iterations = outcome.iterations;
   result.lagrangian_value =
       lagrangian_bound(model, result.row_duals, result.conflict_duals, &result.reduced_costs);
   result.lower_bound = std::max(0.0, result.lagrangian_value);
@@ -503,7 +585,9 @@ void record_rounding_statistics(const RoundingResult& r, Solution& s) {
 Solution LpIpoptBackend::solve(const Instance& model, const SolverOptions& options) {
   const Deadline deadline(options.time_limit_seconds, options.interrupt);
   LpOptions lp_options;
-  lp_options.time_limit_seconds = options.time_limit_seconds;
+  // The LP gets 70 % of the limit, so the rounding (threshold pass, then random rounds while
+  // time is left) fits in the rest.
+  lp_options.time_limit_seconds = kLpShareOfTimeLimit * options.time_limit_seconds;
   lp_options.interrupt = options.interrupt;
   lp_options.verbosity = options.verbosity;
   Solution s;

@@ -34,7 +34,7 @@ ColumnIndex endpoint_to_drop(const Instance& model, const ColumnVector<double>& 
 
 // Repairs conflicts, completes greedily and removes redundancy. Returns false if stuck.
 bool repair(const Instance& model, const ColumnVector<double>& x, std::vector<std::uint8_t>& chosen,
-            std::vector<ColumnIndex>& columns, double& cost) {
+            std::vector<ColumnIndex>& columns, double& cost, const Deadline& deadline) {
   for (const auto& p : model.conflicts) {
     const auto a = static_cast<std::size_t>(p.first.value()),
                b = static_cast<std::size_t>(p.second.value());
@@ -45,7 +45,7 @@ bool repair(const Instance& model, const ColumnVector<double>& x, std::vector<st
   for (ColumnIndex j : index_range<ColumnIndex>(model.num_columns()))
     if (chosen[static_cast<std::size_t>(j.value())]) state.select(j);
   if (state.violated_conflicts() > 0) return false;  // two fixed columns conflict
-  GreedyResult completed = complete_greedily(state);
+  GreedyResult completed = complete_greedily(state, &deadline);
   if (!completed.feasible) return false;
   columns = std::move(completed.columns);
   cost = completed.cost;
@@ -90,14 +90,14 @@ RoundingResult round_lp_solution(const Instance& model, const ColumnVector<doubl
   RoundingResult result;
   const ColumnVector<std::uint8_t> free = free_columns(model);
   result.threshold = rounding_threshold(model);
-  {
+  if (!deadline.expired()) {
     std::vector<std::uint8_t> chosen = fixed_selection(model);
     for (ColumnIndex j : index_range<ColumnIndex>(model.num_columns()))
       if (free[j] && x[j] >= result.threshold - kThresholdSlack)
         chosen[static_cast<std::size_t>(j.value())] = 1;
     std::vector<ColumnIndex> columns;
     double cost = 0;
-    if (repair(model, x, chosen, columns, cost)) {
+    if (repair(model, x, chosen, columns, cost, deadline)) {
       result.threshold_feasible = true;
       result.threshold_cost = cost;
       keep_if_better(result, columns, cost, "threshold");
@@ -113,11 +113,14 @@ RoundingResult round_lp_solution(const Instance& model, const ColumnVector<doubl
     }
     std::vector<ColumnIndex> columns;
     double cost = 0;
-    if (!repair(model, x, chosen, columns, cost)) continue;
+    if (!repair(model, x, chosen, columns, cost, deadline)) continue;
     ++result.rounds_feasible;
     keep_if_better(result, columns, cost, "random round " + std::to_string(round));
   }
-  if (!result.feasible)
+  if (!result.feasible && deadline.expired())
+    result.message = std::string("rounding found no feasible selection before the ") +
+                     (deadline.interrupted() ? "interrupt" : "time limit");
+  else if (!result.feasible)
     result.message = "rounding found no feasible selection (threshold and " +
                      std::to_string(result.rounds_tried) +
                      " random rounds, each repaired greedily)";

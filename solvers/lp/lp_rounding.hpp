@@ -46,7 +46,8 @@ struct RoundingResult {
   std::string message;  // why nothing was found
 };
 
-// x: one value per column (fixed columns 1). Stops the random rounds when `deadline` expires.
+// x: one value per column (fixed columns 1). Stops when `deadline` expires: no threshold pass
+// after it, the greedy repair of a pass gives up at it, no further random rounds.
 RoundingResult round_lp_solution(const Instance& model, const ColumnVector<double>& x,
                                  std::uint64_t seed, std::int32_t random_rounds,
                                  const Deadline& deadline);
