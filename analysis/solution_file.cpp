@@ -57,6 +57,11 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
       if (const auto colon = what.find(':', at); colon != std::string::npos)
         what.erase(at, colon - at);
     throw InputError(source, line, "invalid JSON: " + what);
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e400": out_of_range.406); nlohmann gives no position.
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(source, 0, "invalid JSON: " + what);
   }
 }
 

@@ -37,9 +37,9 @@ for target in "${targets[@]}"; do
   status=0
   "$bin/fuzz_$target" "${args[@]}" "$work" "$seeds" >"$log" 2>&1 || status=$?
   end=$(date +%s.%N)
-  runs=$(grep -oP 'stat::number_of_executed_units: \K[0-9]+' "$log" || echo "?")
-  rss=$(grep -oP 'stat::peak_rss_mb: \K[0-9]+' "$log" || echo "?")
-  units=$(grep -oP 'stat::new_units_added: \K[0-9]+' "$log" || echo "?")
+  runs=$(grep -oP 'stat::number_of_executed_units:\s+\K[0-9]+' "$log" || echo "?")
+  rss=$(grep -oP 'stat::peak_rss_mb:\s+\K[0-9]+' "$log" || echo "?")
+  units=$(grep -oP 'stat::new_units_added:\s+\K[0-9]+' "$log" || echo "?")
   crashes=0
   if [ "$status" -ne 0 ]; then
     crashes=1

@@ -79,6 +79,8 @@ void write_inputs(const TempDir& d) {
   write_text(d.file("beyond.json"),
              "{\"format\": \"osvp-solution\", \"status\": \"feasible\", \"objective\": 1,\n"
              " \"columns\": [999]}\n");
+  write_text(d.file("overflow.json"),
+             "{\"format\": \"osvp-solution\", \"status\": \"feasible\", \"objective\": 1e400}\n");
   // Study files.
   write_text(d.file("unknown_key.json"),
              "{\n  \"objects\": \"builtin:sphere\",\n  \"colour\": 3\n}\n");
@@ -183,6 +185,8 @@ const CatalogueCase kCases[] = {
      "osvp: error: {D}/negative.json: column index -1 is out of range", ""},
     {"solution_column_out_of_range", "verify {T}/small-multicover.osvp {D}/beyond.json", 5,
      "osvp: verify: {D}/beyond.json: the solution selects an infeasible set: column 999 is out of range [0, 6)", ""},
+    {"solution_number_overflow", "verify {T}/small-multicover.osvp {D}/overflow.json", 1,
+     "osvp: error: {D}/overflow.json: invalid JSON: number overflow parsing '1e400'", ""},
     // Study files.
     {"study_unknown_key", "study {D}/unknown_key.json -o {D}/out.csv", 1,
      "osvp: error: {D}/unknown_key.json:3: colour: unknown key (known: objects, alphas, beta_modes, solvers, planners, seeds, count, time_limit, total_time_limit, move_budget, views, grid, view_radius, object_radius, visibility, filter, filter_threshold, initial_view, presolve, optimal_probes, edge_model, obstacle_radius, pattern, instance_filter, instance_demands, evaluate)", "{D}/out.csv"},

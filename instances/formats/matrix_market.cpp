@@ -57,12 +57,34 @@ bool equals_ignoring_case(std::string_view a, std::string_view b) {
   return true;
 }
 
+// Matrix Market files are ASCII. CHOLMOD 3's reader leaks its partial triplet matrix when a
+// line holds other bytes (found by fuzz_matrix_market), so they are refused before it runs.
+void check_ascii(const std::string& path, const std::string& content) {
+  std::int64_t line = 1;
+  for (const char ch : content) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (byte == '\n') ++line;
+    if (byte >= 0x80 || (byte < 0x20 && !std::isspace(byte))) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", byte);
+      throw InputError(path, line,
+                       std::string("byte ") + hex + " is not ASCII text (Matrix Market is ASCII)");
+    }
+  }
+}
+
 // CHOLMOD allocates what the banner and the size line say (a dense "array" file m x n doubles,
 // a coordinate file nnz triplets and max(m, n) workspace), so both are checked first: the banner
 // must declare a coordinate matrix, the size line hold three counts on one line, the nonzeros
 // fit in the rest of the file and the rows stay below kMaxMatrixMarketRows (a row without
 // entries takes no bytes, so the file's length cannot bound them).
-void check_header(TextReader& reader) {
+struct MatrixMarketHeader {
+  std::int64_t rows = 0, columns = 0, nonzeros = 0;
+  int values_per_entry = 0;  // pattern 0, real and integer 1, complex 2
+};
+
+MatrixMarketHeader check_header(TextReader& reader) {
+  MatrixMarketHeader h;
   if (reader.at_end()) reader.fail("file is empty");
   if (!equals_ignoring_case(reader.token("the banner"), "%%MatrixMarket"))
     reader.fail("not a Matrix Market file (the first line must start with %%MatrixMarket)");
@@ -73,6 +95,17 @@ void check_header(TextReader& reader) {
     throw InputError(
         reader.name(), banner_line,
         "a coverage matrix must be a sparse Matrix Market file (\"matrix coordinate\")");
+  const std::string_view field = reader.token_on_line();
+  if (equals_ignoring_case(field, "pattern"))
+    h.values_per_entry = 0;
+  else if (equals_ignoring_case(field, "real") || equals_ignoring_case(field, "integer"))
+    h.values_per_entry = 1;
+  else if (equals_ignoring_case(field, "complex"))
+    h.values_per_entry = 2;
+  else
+    throw InputError(reader.name(), banner_line,
+                     "unknown Matrix Market field '" + std::string(field) +
+                         "' (pattern, real, integer or complex)");
   reader.skip_line();
   for (;;) {
     if (reader.at_end()) reader.fail("missing Matrix Market size line");
@@ -81,18 +114,42 @@ void check_header(TextReader& reader) {
       reader.skip_line();
       continue;
     }
-    std::int64_t rows = 0;
-    if (!parse_int64(first, rows) || rows < 0) reader.fail("bad number of rows in the size line");
-    if (rows > kMaxMatrixMarketRows)
-      reader.fail("the size line claims " + std::to_string(rows) + " rows, more than the limit " +
+    if (!parse_int64(first, h.rows) || h.rows < 0)
+      reader.fail("bad number of rows in the size line");
+    if (h.rows > kMaxMatrixMarketRows)
+      reader.fail("the size line claims " + std::to_string(h.rows) + " rows, more than the limit " +
                   std::to_string(kMaxMatrixMarketRows));
     const std::int64_t line = reader.line();
-    reader.integer_in("columns", 0, kMaxColumns);
-    read_count(reader, "nonzeros", 4);
+    h.columns = reader.integer_in("columns", 0, kMaxColumns);
+    h.nonzeros = read_count(reader, "nonzeros", 4);
     if (reader.line() != line || !reader.token_on_line().empty())
       throw InputError(reader.name(), line,
                        "the size line must hold three counts: rows columns nonzeros");
-    return;
+    return h;
+  }
+}
+
+// The entries, one per line: row and column indices in range, then the field's finite values,
+// exactly as many as the size line says. CHOLMOD 3 leaks its partial triplet matrix on a short
+// or malformed entry list (found by fuzz_matrix_market), so it only ever sees well-formed ones.
+void check_entries(TextReader& reader, const MatrixMarketHeader& h) {
+  for (std::int64_t k = 0; k < h.nonzeros; ++k) {
+    if (reader.at_end())
+      reader.fail("the size line claims " + std::to_string(h.nonzeros) +
+                  " nonzeros but the file ends after " + std::to_string(k) +
+                  " entries (truncated file?)");
+    reader.integer_in("row index", 1, h.rows);
+    const std::int64_t line = reader.line();
+    reader.integer_in("column index", 1, h.columns);
+    for (int v = 0; v < h.values_per_entry; ++v) (void)reader.finite_double("entry value");
+    if (reader.line() != line || !reader.token_on_line().empty())
+      throw InputError(reader.name(), line,
+                       "an entry must hold a row, a column and " +
+                           std::to_string(h.values_per_entry) + " value(s) on one line");
+  }
+  if (!reader.at_end()) {
+    (void)reader.token("trailing data");
+    reader.fail("trailing data after the " + std::to_string(h.nonzeros) + " entries");
   }
 }
 
@@ -133,9 +190,10 @@ Instance read_matrix_market(const std::string& path) {
 }
 
 Instance read_matrix_market_text(const std::string& path, const std::string& content) {
+  check_ascii(path, content);
   {
     TextReader header(path, content);
-    check_header(header);
+    check_entries(header, check_header(header));
   }
   const auto f = open_memory(content);
   if (!f) throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
