@@ -275,7 +275,7 @@ INSTANTIATE_TEST_SUITE_P(
             "the size line claims 3 nonzeros but the file ends after 2 entries (truncated file?)"},
         BadInput{"mtx non-ascii", "m.mtx",
                  "%%MatrixMarket matrix coordinate pattern general\n2 2 1\n1 \xf6\n", 3,
-                 "byte 0xF6 is not ASCII text"}),
+                 "byte 0xF6 is not printable ASCII text"}),
     [](const ::testing::TestParamInfo<BadInput>& info) {
       std::string s = info.param.name;
       for (char& ch : s)

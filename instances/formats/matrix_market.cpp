@@ -57,18 +57,21 @@ bool equals_ignoring_case(std::string_view a, std::string_view b) {
   return true;
 }
 
-// Matrix Market files are ASCII. CHOLMOD 3's reader leaks its partial triplet matrix when a
-// line holds other bytes (found by fuzz_matrix_market), so they are refused before it runs.
+// Matrix Market files are printable ASCII. CHOLMOD 3's reader leaks its partial triplet matrix
+// when a line holds other bytes or its lines differ from ours (found by fuzz_matrix_market), so
+// they are refused before it runs.
 void check_ascii(const std::string& path, const std::string& content) {
   std::int64_t line = 1;
   for (const char ch : content) {
     const auto byte = static_cast<unsigned char>(ch);
     if (byte == '\n') ++line;
-    if (byte >= 0x80 || (byte < 0x20 && !std::isspace(byte))) {
+    // Space, tab, CR and LF only: CHOLMOD does not end a line at a vertical tab or form feed.
+    if (byte >= 0x7F || (byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t')) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", byte);
-      throw InputError(path, line,
-                       std::string("byte ") + hex + " is not ASCII text (Matrix Market is ASCII)");
+      throw InputError(
+          path, line,
+          std::string("byte ") + hex + " is not printable ASCII text (Matrix Market is ASCII)");
     }
   }
 }
