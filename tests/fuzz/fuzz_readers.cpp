@@ -2,8 +2,9 @@
 // one reader's name (tests/fuzz/CMakeLists.txt lists them); a reader may reject its input only
 // with InputError (any other exception, a crash, a leak, a hang or a huge allocation is a bug).
 //
-// To add a reader: one entry in kReaders below, its name in the CMake list and in
-// scripts/fuzz.sh, and a few small seed files in tests/fuzz/corpus/<name>/.
+// To add a reader: one entry in kReaders below, its name in the CMake list (scripts/fuzz.sh runs
+// every fuzz_* built), and a few small seed files in tests/fuzz/corpus/<name>/. An input that
+// once crashed stays in the corpus as crash-*/leak-* so it is re-run by every fuzz run.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
