@@ -15,7 +15,8 @@ std::string beta_search_mode_name(BetaSearchMode mode) {
   return mode == BetaSearchMode::kPaperGrid ? "grid" : "exact";
 }
 
-std::vector<double> beta_candidates(BetaSearchMode mode, const std::vector<Eigen::Vector3d>& view_positions) {
+std::vector<double> beta_candidates(BetaSearchMode mode,
+                                    const std::vector<Eigen::Vector3d>& view_positions) {
   std::vector<double> out{0.0};
   if (mode == BetaSearchMode::kPaperGrid) {
     for (int k = 10; k < 100; ++k) out.push_back(k / 10.0);
@@ -36,14 +37,18 @@ struct ProbeOutcome {
   Solution solution;
 };
 
-ProbeOutcome run_probe(const Instance& raw, FormulationOptions options, double beta, Backend& backend,
-                       SolverOptions solver_options, const BetaSearchOptions& search, const Deadline& clock) {
+ProbeOutcome run_probe(const Instance& raw, FormulationOptions options, double beta,
+                       Backend& backend, SolverOptions solver_options,
+                       const BetaSearchOptions& search, const Deadline& clock) {
   options.beta = beta;
   ProbeOutcome out;
   out.model = formulate(raw, options);
-  solver_options.time_limit_seconds = std::min(solver_options.time_limit_seconds, std::max(0.0, clock.remaining()));
+  solver_options.time_limit_seconds =
+      std::min(solver_options.time_limit_seconds, std::max(0.0, clock.remaining()));
   const Deadline probe_clock;
-  out.solution = solve_with_presolve_checked(backend, out.model.model, solver_options, search.presolve).solution;
+  out.solution =
+      solve_with_presolve_checked(backend, out.model.model, solver_options, search.presolve)
+          .solution;
   out.probe.beta = beta;
   out.probe.conflicts = static_cast<std::int64_t>(out.model.model.conflicts.size());
   out.probe.status = out.solution.status;
@@ -57,9 +62,11 @@ ProbeOutcome run_probe(const Instance& raw, FormulationOptions options, double b
 }  // namespace
 
 BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base, Backend& backend,
-                             const SolverOptions& solver_options, const BetaSearchOptions& options) {
+                             const SolverOptions& solver_options,
+                             const BetaSearchOptions& options) {
   if (raw.view_positions.empty())
-    throw InputError("instance " + raw.name + " has no view positions: the beta search needs view geometry");
+    throw InputError("instance " + raw.name +
+                     " has no view positions: the beta search needs view geometry");
   const Deadline clock(options.total_time_limit_seconds, solver_options.interrupt);
   BetaSearchResult result;
   result.heuristic = !backend.is_exact();
@@ -75,13 +82,14 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
       break;
     }
     // The first probe is beta = 0 (if it is infeasible, no beta is feasible).
-    const std::int64_t mid = lo < 0 && hi == static_cast<std::int64_t>(candidates.size()) && result.probes.empty()
-                                 ? 0
-                                 : lo + (hi - lo) / 2;
+    const std::int64_t mid =
+        lo < 0 && hi == static_cast<std::int64_t>(candidates.size()) && result.probes.empty()
+            ? 0
+            : lo + (hi - lo) / 2;
     SolverOptions probe_options = solver_options;
     probe_options.stop_at_first_solution = !options.optimal_probes;
-    ProbeOutcome outcome = run_probe(raw, base, candidates[static_cast<std::size_t>(mid)], backend, probe_options,
-                                     options, clock);
+    ProbeOutcome outcome = run_probe(raw, base, candidates[static_cast<std::size_t>(mid)], backend,
+                                     probe_options, options, clock);
     result.probes.push_back(outcome.probe);
     if (has_solution(outcome.solution.status)) {
       lo = mid;
@@ -94,8 +102,9 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
       hi = mid;
     }
   }
-  result.next_candidate = hi < static_cast<std::int64_t>(candidates.size()) ? candidates[static_cast<std::size_t>(hi)]
-                                                                            : std::numeric_limits<double>::infinity();
+  result.next_candidate = hi < static_cast<std::int64_t>(candidates.size())
+                              ? candidates[static_cast<std::size_t>(hi)]
+                              : std::numeric_limits<double>::infinity();
   if (!unknown_betas.empty()) {
     std::string list;
     for (const auto& b : unknown_betas) list += (list.empty() ? "" : ", ") + b;
@@ -104,15 +113,18 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
                         : ": no feasible beta found, none proved infeasible");
   }
   if (result.heuristic)
-    result.note += std::string(result.note.empty() ? "" : "; ") +
-                   "heuristic search: back end '" + backend.name() + "' cannot prove infeasibility";
-  if (best && !options.optimal_probes && best->solution.status == SolveStatus::kFeasible && !clock.expired()) {
+    result.note += std::string(result.note.empty() ? "" : "; ") + "heuristic search: back end '" +
+                   backend.name() + "' cannot prove infeasibility";
+  if (best && !options.optimal_probes && best->solution.status == SolveStatus::kFeasible &&
+      !clock.expired()) {
     // The final solve: the optimum at the largest feasible beta, started from the probe's solution.
     SolverOptions final_options = solver_options;
     final_options.initial_solution = best->solution.columns;
-    ProbeOutcome final = run_probe(raw, base, best->probe.beta, backend, final_options, options, clock);
+    ProbeOutcome final =
+        run_probe(raw, base, best->probe.beta, backend, final_options, options, clock);
     result.probes.push_back(final.probe);
-    if (has_solution(final.solution.status) && final.solution.objective <= best->solution.objective) best = std::move(final);
+    if (has_solution(final.solution.status) && final.solution.objective <= best->solution.objective)
+      best = std::move(final);
   }
   if (best) {
     result.found = true;

@@ -54,14 +54,15 @@ struct BetaSearchResult {
   Solution solution;          // at `beta`, checked against the formulated model
   FormulatedModel model;      // the formulation at `beta`
   std::vector<BetaProbe> probes;
-  bool decided = true;        // every probe that steered the search was proved (no unknowns)
-  bool heuristic = false;     // the back end cannot prove infeasibility
+  bool decided = true;     // every probe that steered the search was proved (no unknowns)
+  bool heuristic = false;  // the back end cannot prove infeasibility
   std::string note;
   double seconds = 0;
 };
 
 // The candidates of a mode, ascending.
-std::vector<double> beta_candidates(BetaSearchMode mode, const std::vector<Eigen::Vector3d>& view_positions);
+std::vector<double> beta_candidates(BetaSearchMode mode,
+                                    const std::vector<Eigen::Vector3d>& view_positions);
 
 // Searches the largest feasible beta for `raw` formulated with `base` (its beta is ignored).
 BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base, Backend& backend,

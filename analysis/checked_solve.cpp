@@ -11,7 +11,8 @@ Solution solve_checked(Backend& backend, const Instance& model, const SolverOpti
   Solution solution = backend.solve(model, options);
   if (solution.backend.empty()) solution.backend = backend.name();
   const Verdict verdict = check_solution(model, solution);
-  if (!verdict.ok) throw CheckFailure("checker rejected the result on " + model.name + ": " + verdict.problem);
+  if (!verdict.ok)
+    throw CheckFailure("checker rejected the result on " + model.name + ": " + verdict.problem);
   return solution;
 }
 

@@ -48,7 +48,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-    const std::int64_t line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte > 0 ? byte - 1 : 0), '\n');
+    const std::int64_t line =
+        1 + std::count(text.begin(),
+                       text.begin() + static_cast<std::ptrdiff_t>(byte > 0 ? byte - 1 : 0), '\n');
     std::string what = e.what();
     if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
     // nlohmann names the position after the last byte read ("line 3, column 1" past a final
@@ -68,7 +70,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 Solution solution_from_json(const nlohmann::json& j, const std::string& source) {
   auto fail = [&](const std::string& problem) -> void { throw InputError(source, 0, problem); };
   if (!j.is_object()) fail("a solution file must hold a JSON object");
-  if (!j.contains("format") || j["format"] != "osvp-solution") fail("not an osvp solution (missing \"format\": \"osvp-solution\")");
+  if (!j.contains("format") || j["format"] != "osvp-solution")
+    fail("not an osvp solution (missing \"format\": \"osvp-solution\")");
   Solution s;
   auto number = [&](const char* key, double fallback) -> double {
     if (!j.contains(key) || j[key].is_null()) return fallback;
@@ -83,8 +86,10 @@ Solution solution_from_json(const nlohmann::json& j, const std::string& source) 
   s.objective = number("objective", std::numeric_limits<double>::infinity());
   s.lower_bound = number("lower_bound", 0.0);
   s.seconds = number("seconds", 0.0);
-  if (j.contains("backend") && j["backend"].is_string()) s.backend = j["backend"].get<std::string>();
-  if (j.contains("message") && j["message"].is_string()) s.message = j["message"].get<std::string>();
+  if (j.contains("backend") && j["backend"].is_string())
+    s.backend = j["backend"].get<std::string>();
+  if (j.contains("message") && j["message"].is_string())
+    s.message = j["message"].get<std::string>();
   if (j.contains("seed") && j["seed"].is_number_unsigned()) s.seed = j["seed"].get<std::uint64_t>();
   if (!j.contains("columns") || !j["columns"].is_array()) fail("missing \"columns\" array");
   for (const auto& c : j["columns"]) {
@@ -98,13 +103,15 @@ Solution solution_from_json(const nlohmann::json& j, const std::string& source) 
   return s;
 }
 
-void write_solution_file(const std::string& path, const Instance& instance, const Solution& solution) {
+void write_solution_file(const std::string& path, const Instance& instance,
+                         const Solution& solution) {
   write_file_atomically(path, solution_to_json(instance, solution).dump(2) + "\n");
 }
 
 Solution read_solution_file(const std::string& path) {
   const std::string text = read_text_file(path);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "file is empty");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(path, 0, "file is empty");
   return solution_from_json(parse_json_text(text, path), path);
 }
 

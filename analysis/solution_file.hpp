@@ -16,7 +16,8 @@ nlohmann::ordered_json solution_to_json(const Instance& instance, const Solution
 // Parses a solution object; `source` names the file in error messages.
 Solution solution_from_json(const nlohmann::json& json, const std::string& source);
 
-void write_solution_file(const std::string& path, const Instance& instance, const Solution& solution);
+void write_solution_file(const std::string& path, const Instance& instance,
+                         const Solution& solution);
 Solution read_solution_file(const std::string& path);
 
 // Parses JSON text, turning parse errors into InputError "source:LINE: problem".

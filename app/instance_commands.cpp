@@ -8,7 +8,6 @@
 
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
-#include "instances/base/atomic_file.hpp"
 #include "analysis/checker.hpp"
 #include "analysis/solution_file.hpp"
 #include "app/command_context.hpp"
@@ -16,6 +15,7 @@
 #include "app/formulation_flags.hpp"
 #include "formulations/formulation.hpp"
 #include "formulations/presolve.hpp"
+#include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/formats/instance_io.hpp"
@@ -27,7 +27,9 @@ namespace {
 std::optional<InstanceFormat> format_flag(const std::string& name, const std::string& flag) {
   if (name.empty() || name == "auto") return std::nullopt;
   auto f = instance_format_from_name(name);
-  if (!f) throw InputError(flag + " '" + name + "' is not a format (auto, native, orlib, rail, steiner, mtx, mps, lp)");
+  if (!f)
+    throw InputError(flag + " '" + name +
+                     "' is not a format (auto, native, orlib, rail, steiner, mtx, mps, lp)");
   return f;
 }
 
@@ -66,7 +68,8 @@ void print_solution_summary(const Instance& model, const Solution& s,
   out << ")\n";
   print_presolve_line(presolve, out);
   out << "solver     " << s.backend << "\n";
-  out << "status     " << status_name(s.status) << (s.message.empty() ? "" : " (" + s.message + ")") << "\n";
+  out << "status     " << status_name(s.status) << (s.message.empty() ? "" : " (" + s.message + ")")
+      << "\n";
   if (has_solution(s.status)) {
     out << "objective  " << fmt_number(s.objective) << "\n";
     out << "bound      " << fmt_number(s.lower_bound) << "\n";
@@ -125,25 +128,27 @@ void run_beta_search(const Args& args, CommandContext& context) {
   options.interrupt = &context.interrupted;
   const BetaSearchResult result = search_beta(raw, formulation, *backend, options, search);
   throw_if_interrupted(context);
-  nlohmann::ordered_json json =
-      result.found ? solution_to_json(result.model.model, result.solution) : nlohmann::ordered_json::object();
+  nlohmann::ordered_json json = result.found ? solution_to_json(result.model.model, result.solution)
+                                             : nlohmann::ordered_json::object();
   json["beta_search"] = beta_search_to_json(result, search.mode);
   if (!args.out.empty()) write_file_atomically(args.out, json.dump(2) + "\n");
   if (args.json) {
     std::cout << json.dump(2) << "\n";
   } else {
-    std::cout << "beta search (" << beta_search_mode_name(search.mode) << ", " << backend->name() << ")\n";
+    std::cout << "beta search (" << beta_search_mode_name(search.mode) << ", " << backend->name()
+              << ")\n";
     std::cout << "  beta      conflicts  status      views  bound       seconds\n";
     for (const auto& p : result.probes) {
       char line[160];
       std::snprintf(line, sizeof line, "  %-9.6g %9lld  %-10s %6d  %-10.6g %8.3f\n", p.beta,
-                    static_cast<long long>(p.conflicts), status_name(p.status).c_str(), p.views, p.lower_bound,
-                    p.seconds);
+                    static_cast<long long>(p.conflicts), status_name(p.status).c_str(), p.views,
+                    p.lower_bound, p.seconds);
       std::cout << line;
     }
     if (result.found) {
       std::cout << "largest feasible beta " << format_double(result.beta) << " (next candidate "
-                << fmt_number(result.next_candidate) << (result.decided ? ", proved" : ", not proved") << ")\n";
+                << fmt_number(result.next_candidate)
+                << (result.decided ? ", proved" : ", not proved") << ")\n";
       print_solution_summary(result.model.model, result.solution, std::nullopt, std::cout);
     } else {
       std::cout << "no feasible beta found\n";
@@ -152,7 +157,8 @@ void run_beta_search(const Args& args, CommandContext& context) {
     std::cout << "time       " << format_fixed(result.seconds, 3) << " s in all\n";
   }
   context.exit_code = result.found ? exit_code_for(result.solution)
-                                   : (result.decided && !result.heuristic ? exit_code::kInfeasible : exit_code::kNoSolution);
+                                   : (result.decided && !result.heuristic ? exit_code::kInfeasible
+                                                                          : exit_code::kNoSolution);
   if (!result.found)
     std::cerr << "osvp: solve: " << args.instance << ": no feasible beta found"
               << (result.note.empty() ? "" : " (" + result.note + ")") << "\n";
@@ -171,20 +177,27 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "solve a set-covering instance with one back end");
-  cmd->add_option("instance", args->instance, "instance file (.osvp, OR-Library, rail, Steiner, .mtx)")->required();
-  cmd->add_option("--format", args->format, "input format: auto, native, orlib, rail, steiner, mtx")->capture_default_str();
+  cmd->add_option("instance", args->instance,
+                  "instance file (.osvp, OR-Library, rail, Steiner, .mtx)")
+      ->required();
+  cmd->add_option("--format", args->format, "input format: auto, native, orlib, rail, steiner, mtx")
+      ->capture_default_str();
   cmd->add_option("--solver", args->solver, backend_help())->capture_default_str();
-  cmd->add_option("--time-limit", args->time_limit, "wall-clock limit in seconds")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "random seed (same seed, same result)")->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit, "wall-clock limit in seconds")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "random seed (same seed, same result)")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "write the solution as JSON to this file");
   cmd->add_flag("--json", args->json, "print the solution as JSON instead of the summary");
   cmd->add_flag("-v,--verbose", args->verbosity, "progress on stderr (repeat for more)");
   cmd->add_flag("--no-presolve", args->no_presolve, "solve the formulated model as it is");
-  cmd->add_option("--beta-search", args->beta_search,
-                  "search the largest feasible beta: none, grid (paper: 0, 1.0, 1.1, ..., 9.9) or exact "
-                  "(breakpoints of the conflict set); --time-limit applies per probe")
+  cmd->add_option(
+         "--beta-search", args->beta_search,
+         "search the largest feasible beta: none, grid (paper: 0, 1.0, 1.1, ..., 9.9) or exact "
+         "(breakpoints of the conflict set); --time-limit applies per probe")
       ->capture_default_str();
-  cmd->add_option("--search-time-limit", args->search_time_limit, "total limit of the beta search in seconds");
+  cmd->add_option("--search-time-limit", args->search_time_limit,
+                  "total limit of the beta search in seconds");
   add_formulation_flags(*cmd, args->formulation);
   cmd->callback([args, &context] {
     context.run = [args, &context] {
@@ -277,18 +290,24 @@ void add_convert_command(CLI::App& app, CommandContext& context) {
     std::string in, out, from = "auto", to = "auto";
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("convert", "convert an instance between formats (by extension or flag)");
+  CLI::App* cmd =
+      app.add_subcommand("convert", "convert an instance between formats (by extension or flag)");
   cmd->add_option("input", args->in, "input instance")->required();
-  cmd->add_option("output", args->out, "output file: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx")->required();
-  cmd->add_option("--from", args->from, "input format (auto, native, orlib, rail, steiner, mtx)")->capture_default_str();
-  cmd->add_option("--to", args->to, "output format (auto, native, orlib, mps, lp, mtx)")->capture_default_str();
+  cmd->add_option("output", args->out,
+                  "output file: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx")
+      ->required();
+  cmd->add_option("--from", args->from, "input format (auto, native, orlib, rail, steiner, mtx)")
+      ->capture_default_str();
+  cmd->add_option("--to", args->to, "output format (auto, native, orlib, mps, lp, mtx)")
+      ->capture_default_str();
   cmd->callback([args, &context] {
     context.run = [args, &context] {
       const Instance instance = read_instance(args->in, format_flag(args->from, "--from"));
       throw_if_interrupted(context);
       write_instance(instance, args->out, format_flag(args->to, "--to"));
-      std::cout << "wrote " << args->out << " (" << instance.num_rows() << " rows, " << instance.num_columns()
-                << " columns, " << instance.matrix.num_nonzeros() << " nonzeros)\n";
+      std::cout << "wrote " << args->out << " (" << instance.num_rows() << " rows, "
+                << instance.num_columns() << " columns, " << instance.matrix.num_nonzeros()
+                << " nonzeros)\n";
     };
   });
 }
@@ -298,19 +317,23 @@ void add_verify_command(CLI::App& app, CommandContext& context) {
     std::string instance, solution, format = "auto";
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("verify", "check a solution file against an instance (independent checker)");
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "check a solution file against an instance (independent checker)");
   cmd->add_option("instance", args->instance, "instance file")->required();
-  cmd->add_option("solution", args->solution, "solution JSON written by osvp solve --out")->required();
+  cmd->add_option("solution", args->solution, "solution JSON written by osvp solve --out")
+      ->required();
   cmd->add_option("--format", args->format, "instance format")->capture_default_str();
   cmd->callback([args, &context] {
     context.run = [args, &context] {
-      const Instance instance = read_instance(args->instance, format_flag(args->format, "--format"));
+      const Instance instance =
+          read_instance(args->instance, format_flag(args->format, "--format"));
       const Solution solution = read_solution_file(args->solution);
       const Verdict verdict = check_solution(instance, solution);
       if (verdict.ok) {
         std::cout << "ok: " << status_name(solution.status);
         if (has_solution(solution.status))
-          std::cout << ", objective " << fmt_number(solution.objective) << ", " << solution.columns.size() << " columns";
+          std::cout << ", objective " << fmt_number(solution.objective) << ", "
+                    << solution.columns.size() << " columns";
         std::cout << "\n";
         context.exit_code = exit_code::kSuccess;
       } else {

@@ -16,7 +16,8 @@ namespace {
 struct PlanArgs {
   std::string mesh = "builtin:default";
   std::string out;
-  std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol", visibility = "fast";
+  std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol",
+              visibility = "fast";
   std::string up = "+z", front;
   std::vector<double> rotate, initial_view;
   std::optional<double> beta;
@@ -25,29 +26,38 @@ struct PlanArgs {
   PlanOptions options;
 };
 
-std::string default_out_dir(const PlanResult& plan) { return "osvp-out/" + plan.built.instance.name; }
+std::string default_out_dir(const PlanResult& plan) {
+  return "osvp-out/" + plan.built.instance.name;
+}
 
 void print_summary(const PlanResult& plan, const std::string& dir, std::ostream& out) {
   const PlanOptions& o = plan.options;
-  out << "object     " << plan.built.instance.name << " (" << o.mesh << "): " << plan.built.voxels.keys.size()
-      << " voxels, " << plan.built.instance.num_columns() << " candidate views\n";
+  out << "object     " << plan.built.instance.name << " (" << o.mesh
+      << "): " << plan.built.voxels.keys.size() << " voxels, " << plan.built.instance.num_columns()
+      << " candidate views\n";
   out << "plan       " << planner_kind_name(o.planner) << ": " << plan.views.size() << " views";
   if (o.planner == PlannerKind::kOptimized) {
     out << ", alpha " << o.alpha << ", beta " << format_double(plan.beta);
     if (plan.search)
       out << " (" << beta_search_mode_name(o.beta_search) << " search, "
-          << (plan.search->decided && !plan.search->heuristic ? "proved largest" : "not proved largest") << ")";
+          << (plan.search->decided && !plan.search->heuristic ? "proved largest"
+                                                              : "not proved largest")
+          << ")";
     const Solution& s = *plan.solution;
-    out << ", " << status_name(s.status) << " (" << s.backend << ", bound " << format_double(s.lower_bound) << ")";
+    out << ", " << status_name(s.status) << " (" << s.backend << ", bound "
+        << format_double(s.lower_bound) << ")";
   }
   out << "\n";
-  out << "movement   " << format_fixed(plan.movement_cost_m(), 3) << " m (" << format_fixed(plan.movement_cost(), 3)
-      << " object units), path " << (plan.path.optimal ? "proved shortest" : "heuristic, gap " + format_fixed(100 * plan.path.gap(), 2) + " %")
+  out << "movement   " << format_fixed(plan.movement_cost_m(), 3) << " m ("
+      << format_fixed(plan.movement_cost(), 3) << " object units), path "
+      << (plan.path.optimal ? "proved shortest"
+                            : "heuristic, gap " + format_fixed(100 * plan.path.gap(), 2) + " %")
       << " (" << plan.path.method << ")\n";
   out << "times      ";
   for (const auto& t : plan.times) out << t.stage << " " << format_fixed(t.seconds, 3) << " | ";
   out << "total " << format_fixed(plan.seconds, 3) << " s\n";
-  out << "outputs    " << dir << "/{plan.json, transforms.json, views.ply, path.ply, prior.bt, plan.svg}\n";
+  out << "outputs    " << dir
+      << "/{plan.json, transforms.json, views.ply, path.ply, prior.bt, plan.svg}\n";
 }
 
 }  // namespace
@@ -55,35 +65,67 @@ void print_summary(const PlanResult& plan, const std::string& dir, std::ostream&
 void add_plan_command(CLI::App& app, CommandContext& context) {
   auto args = std::make_shared<PlanArgs>();
   PlanOptions& o = args->options;
-  CLI::App* cmd = app.add_subcommand("plan", "plan views and the path for a prior mesh (default: a built-in mug)");
-  cmd->add_option("mesh", args->mesh, "prior mesh (any format assimp reads) or builtin:NAME")->capture_default_str();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "plan views and the path for a prior mesh (default: a built-in mug)");
+  cmd->add_option("mesh", args->mesh, "prior mesh (any format assimp reads) or builtin:NAME")
+      ->capture_default_str();
   cmd->add_option("-o,--out", args->out, "output directory (default osvp-out/<object>)");
   cmd->add_option("--alpha", o.alpha, "views required per surface voxel")->capture_default_str();
   cmd->add_option("--beta", args->beta, "fixed distance-constraint beta (no search)");
-  cmd->add_option("--beta-search", args->beta_search, "grid (paper: 0, 1.0, ..., 9.9) or exact (breakpoints)")->capture_default_str();
-  cmd->add_flag("--optimal-probes", o.optimal_probes, "solve every beta probe to optimality, as the paper (same result, slower)");
-  cmd->add_option("--solver", o.solver, "back end: exact, cbc, local-search, greedy, lp-ipopt")->capture_default_str();
-  cmd->add_option("--views", o.views, "candidate views: N (Tammes on the hemisphere) or a file of unit vectors")->capture_default_str();
-  cmd->add_option("--view-radius", o.view_radius, "view sphere radius, object units")->capture_default_str();
+  cmd->add_option("--beta-search", args->beta_search,
+                  "grid (paper: 0, 1.0, ..., 9.9) or exact (breakpoints)")
+      ->capture_default_str();
+  cmd->add_flag("--optimal-probes", o.optimal_probes,
+                "solve every beta probe to optimality, as the paper (same result, slower)");
+  cmd->add_option("--solver", o.solver, "back end: exact, cbc, local-search, greedy, lp-ipopt")
+      ->capture_default_str();
+  cmd->add_option("--views", o.views,
+                  "candidate views: N (Tammes on the hemisphere) or a file of unit vectors")
+      ->capture_default_str();
+  cmd->add_option("--view-radius", o.view_radius, "view sphere radius, object units")
+      ->capture_default_str();
   cmd->add_option("--grid", o.grid, "voxels across [-1, 1]")->capture_default_str();
-  cmd->add_option("--visibility", args->visibility, "fast or reference (OctoMap castRay)")->capture_default_str();
-  cmd->add_option("--filter", args->filter, "row filter: paper (> threshold views), stated (< alpha views dropped), none")->capture_default_str();
-  cmd->add_option("--filter-threshold", o.filter_threshold, "paper filter threshold")->capture_default_str();
-  cmd->add_option("--object-radius", o.object_radius_m, "real object radius in metres (scales all outputs)")->capture_default_str();
-  cmd->add_option("--initial-view", args->initial_view, "initial camera position X Y Z in object units (the start view is the nearest candidate)")
+  cmd->add_option("--visibility", args->visibility, "fast or reference (OctoMap castRay)")
+      ->capture_default_str();
+  cmd->add_option("--filter", args->filter,
+                  "row filter: paper (> threshold views), stated (< alpha views dropped), none")
+      ->capture_default_str();
+  cmd->add_option("--filter-threshold", o.filter_threshold, "paper filter threshold")
+      ->capture_default_str();
+  cmd->add_option("--object-radius", o.object_radius_m,
+                  "real object radius in metres (scales all outputs)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--initial-view", args->initial_view,
+         "initial camera position X Y Z in object units (the start view is the nearest candidate)")
       ->expected(3);
-  cmd->add_option("--up", args->up, "the mesh axis that points up in the robot frame (+y for glTF/GLB)")->capture_default_str();
-  cmd->add_option("--front", args->front, "the mesh axis facing the input camera; turned towards the initial view");
-  cmd->add_option("--rotate", args->rotate, "extra rotation of the mesh: RX RY RZ degrees (applied first, x then y then z)")->expected(3);
+  cmd->add_option("--up", args->up,
+                  "the mesh axis that points up in the robot frame (+y for glTF/GLB)")
+      ->capture_default_str();
+  cmd->add_option("--front", args->front,
+                  "the mesh axis facing the input camera; turned towards the initial view");
+  cmd->add_option("--rotate", args->rotate,
+                  "extra rotation of the mesh: RX RY RZ degrees (applied first, x then y then z)")
+      ->expected(3);
   cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
-  cmd->add_option("--time-limit", o.time_limit_seconds, "per solve, seconds")->capture_default_str();
-  cmd->add_option("--total-time-limit", o.total_time_limit_seconds, "for the whole beta search, seconds");
+  cmd->add_option("--time-limit", o.time_limit_seconds, "per solve, seconds")
+      ->capture_default_str();
+  cmd->add_option("--total-time-limit", o.total_time_limit_seconds,
+                  "for the whole beta search, seconds");
   cmd->add_flag("--no-presolve", args->no_presolve, "solve the formulated models without presolve");
-  cmd->add_option("--planner", args->planner, "ours, random (start view + count-1 random) or pattern (fixed pattern of count views)")->capture_default_str();
+  cmd->add_option(
+         "--planner", args->planner,
+         "ours, random (start view + count-1 random) or pattern (fixed pattern of count views)")
+      ->capture_default_str();
   cmd->add_option("--count", o.count, "views for --planner random or pattern");
-  cmd->add_option("--pattern", o.pattern_file, "pattern file of unit vectors (default: Tammes pattern of --count views)");
-  cmd->add_option("--edge-model", args->edge_model, "protocol (segment, arc, segment) or shortest (tangents and arc)")->capture_default_str();
-  cmd->add_option("--obstacle-radius", o.obstacle_radius, "obstacle sphere radius for the path, object units")->capture_default_str();
+  cmd->add_option("--pattern", o.pattern_file,
+                  "pattern file of unit vectors (default: Tammes pattern of --count views)");
+  cmd->add_option("--edge-model", args->edge_model,
+                  "protocol (segment, arc, segment) or shortest (tangents and arc)")
+      ->capture_default_str();
+  cmd->add_option("--obstacle-radius", o.obstacle_radius,
+                  "obstacle sphere radius for the path, object units")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print plan.json to stdout instead of the summary");
   cmd->callback([args, &context] {
     context.run = [args, &context] {
@@ -91,22 +133,40 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
       options.mesh = args->mesh;
       options.beta = args->beta;
       options.presolve = !args->no_presolve;
-      if (auto f = row_filter_from_name(args->filter)) options.row_filter = *f;
-      else throw InputError("--filter '" + args->filter + "' is not one of paper, stated, none");
-      if (args->beta_search == "grid") options.beta_search = BetaSearchMode::kPaperGrid;
-      else if (args->beta_search == "exact") options.beta_search = BetaSearchMode::kExactBreakpoints;
-      else throw InputError("--beta-search '" + args->beta_search + "' is not one of grid, exact");
-      if (args->planner == "ours") options.planner = PlannerKind::kOptimized;
-      else if (args->planner == "random") options.planner = PlannerKind::kRandom;
-      else if (args->planner == "pattern") options.planner = PlannerKind::kPattern;
-      else throw InputError("--planner '" + args->planner + "' is not one of ours, random, pattern");
-      if (args->edge_model == "protocol") options.edge_model = EdgeModel::kProtocol;
-      else if (args->edge_model == "shortest") options.edge_model = EdgeModel::kShortest;
-      else throw InputError("--edge-model '" + args->edge_model + "' is not one of protocol, shortest");
-      if (args->visibility == "fast") options.visibility = VisibilityMethod::kFast;
-      else if (args->visibility == "reference") options.visibility = VisibilityMethod::kReference;
-      else throw InputError("--visibility '" + args->visibility + "' is not one of fast, reference");
-      if (!args->initial_view.empty()) options.initial_view = Eigen::Vector3d(args->initial_view[0], args->initial_view[1], args->initial_view[2]);
+      if (auto f = row_filter_from_name(args->filter))
+        options.row_filter = *f;
+      else
+        throw InputError("--filter '" + args->filter + "' is not one of paper, stated, none");
+      if (args->beta_search == "grid")
+        options.beta_search = BetaSearchMode::kPaperGrid;
+      else if (args->beta_search == "exact")
+        options.beta_search = BetaSearchMode::kExactBreakpoints;
+      else
+        throw InputError("--beta-search '" + args->beta_search + "' is not one of grid, exact");
+      if (args->planner == "ours")
+        options.planner = PlannerKind::kOptimized;
+      else if (args->planner == "random")
+        options.planner = PlannerKind::kRandom;
+      else if (args->planner == "pattern")
+        options.planner = PlannerKind::kPattern;
+      else
+        throw InputError("--planner '" + args->planner + "' is not one of ours, random, pattern");
+      if (args->edge_model == "protocol")
+        options.edge_model = EdgeModel::kProtocol;
+      else if (args->edge_model == "shortest")
+        options.edge_model = EdgeModel::kShortest;
+      else
+        throw InputError("--edge-model '" + args->edge_model +
+                         "' is not one of protocol, shortest");
+      if (args->visibility == "fast")
+        options.visibility = VisibilityMethod::kFast;
+      else if (args->visibility == "reference")
+        options.visibility = VisibilityMethod::kReference;
+      else
+        throw InputError("--visibility '" + args->visibility + "' is not one of fast, reference");
+      if (!args->initial_view.empty())
+        options.initial_view =
+            Eigen::Vector3d(args->initial_view[0], args->initial_view[1], args->initial_view[2]);
       Eigen::Matrix3d extra = Eigen::Matrix3d::Identity();
       if (!args->rotate.empty()) {
         for (double a : args->rotate)

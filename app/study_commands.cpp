@@ -30,7 +30,8 @@ namespace {
 struct StudyArgs {
   std::string study_file, out = "study.csv", shard;
   int jobs = 1;
-  bool columns = false, dry_run = false, no_presolve = false, optimal_probes = false, no_evaluate = false;
+  bool columns = false, dry_run = false, no_presolve = false, optimal_probes = false,
+       no_evaluate = false;
   std::vector<std::string> objects;
   std::vector<double> initial_view;
   // Study keys given as text, parsed like the study file's values.

@@ -2,9 +2,9 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -29,7 +29,8 @@ struct KnownOptimum {
 inline std::vector<KnownOptimum> known_optima() {
   std::ifstream in(shared_dir() + "/benchmarks/known-optima.tsv");
   if (!in) {
-    std::cerr << "cannot open " << shared_dir() << "/benchmarks/known-optima.tsv (set OSVP_SHARED)\n";
+    std::cerr << "cannot open " << shared_dir()
+              << "/benchmarks/known-optima.tsv (set OSVP_SHARED)\n";
     std::exit(1);
   }
   std::vector<KnownOptimum> out;
@@ -62,7 +63,8 @@ struct MeshEntry {
 inline std::vector<MeshEntry> mesh_table(const std::string& cache) {
   std::ifstream in(shared_dir() + "/benchmarks/meshes.tsv");
   if (!in) {
-    std::fprintf(stderr, "cannot open %s/benchmarks/meshes.tsv (set OSVP_SHARED)\n", shared_dir().c_str());
+    std::fprintf(stderr, "cannot open %s/benchmarks/meshes.tsv (set OSVP_SHARED)\n",
+                 shared_dir().c_str());
     std::exit(1);
   }
   std::vector<MeshEntry> out;

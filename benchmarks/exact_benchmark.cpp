@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
   }
   const std::regex pattern(filter);
-  std::printf("| instance | optimum | own status | own obj | own s | own nodes | cbc status | cbc obj | cbc s | cbc nodes | own/cbc |\n");
+  std::printf(
+      "| instance | optimum | own status | own obj | own s | own nodes | cbc status | cbc obj | "
+      "cbc s | cbc nodes | own/cbc |\n");
   std::printf("|---|---:|---|---:|---:|---:|---|---:|---:|---:|---:|\n");
   std::vector<double> ratios;
   int own_proved = 0, cbc_proved = 0, correct = 0, total = 0;
@@ -49,12 +51,16 @@ int main(int argc, char** argv) {
     correct += a.status == SolveStatus::kOptimal && a.objective == k.best;
     const bool both = a.status == SolveStatus::kOptimal && b.status == SolveStatus::kOptimal;
     if (both) ratios.push_back(ta / tb);
-    std::printf("| %s | %.0f | %s | %.0f | %.3f | %.0f | %s | %.0f | %.3f | %.0f | %s |\n", k.name.c_str(), k.best,
-                status_name(a.status).c_str(), a.objective, ta, a.statistic("nodes"), status_name(b.status).c_str(),
-                b.objective, tb, b.statistic("nodes"), both ? std::to_string(ta / tb).substr(0, 5).c_str() : "-");
+    std::printf("| %s | %.0f | %s | %.0f | %.3f | %.0f | %s | %.0f | %.3f | %.0f | %s |\n",
+                k.name.c_str(), k.best, status_name(a.status).c_str(), a.objective, ta,
+                a.statistic("nodes"), status_name(b.status).c_str(), b.objective, tb,
+                b.statistic("nodes"), both ? std::to_string(ta / tb).substr(0, 5).c_str() : "-");
     std::fflush(stdout);
   }
-  std::printf("\nown proved %d/%d (%d equal to the known optimum), cbc proved %d/%d; geometric-mean time ratio own/cbc "
-              "over %zu instances both proved: %.3f (time limit %.0f s, median of %d)\n",
-              own_proved, total, correct, cbc_proved, total, ratios.size(), bench::geometric_mean(ratios), time_limit, repeats);
+  std::printf(
+      "\nown proved %d/%d (%d equal to the known optimum), cbc proved %d/%d; geometric-mean time "
+      "ratio own/cbc "
+      "over %zu instances both proved: %.3f (time limit %.0f s, median of %d)\n",
+      own_proved, total, correct, cbc_proved, total, ratios.size(), bench::geometric_mean(ratios),
+      time_limit, repeats);
 }

@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
   int repeats = 5;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
-  std::printf("| instance | rows | columns | greedy | best known | gap %% | time ms (median of %d) |\n", repeats);
+  std::printf(
+      "| instance | rows | columns | greedy | best known | gap %% | time ms (median of %d) |\n",
+      repeats);
   std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
   std::vector<double> gaps;
   for (const auto& k : bench::known_optima()) {
@@ -24,10 +26,11 @@ int main(int argc, char** argv) {
     const double t = bench::median_seconds(repeats, [&] { s = solve_checked(greedy, in, {}); });
     const double gap = 100.0 * (s.objective - k.best) / k.best;
     gaps.push_back(gap);
-    std::printf("| %s | %d | %d | %.0f | %.0f%s | %.2f | %.2f |\n", k.name.c_str(), in.num_rows(), in.num_columns(),
-                s.objective, k.best, k.proven ? "" : " (BKS)", gap, 1000 * t);
+    std::printf("| %s | %d | %d | %.0f | %.0f%s | %.2f | %.2f |\n", k.name.c_str(), in.num_rows(),
+                in.num_columns(), s.objective, k.best, k.proven ? "" : " (BKS)", gap, 1000 * t);
   }
   double mean = 0;
   for (double g : gaps) mean += g;
-  std::printf("\nmean gap %.2f %% over %zu instances\n", mean / static_cast<double>(gaps.size()), gaps.size());
+  std::printf("\nmean gap %.2f %% over %zu instances\n", mean / static_cast<double>(gaps.size()),
+              gaps.size());
 }

@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
     if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
   }
   const std::regex pattern(filter);
-  std::printf("| mesh | alpha | views | beta | movement m | instance s | beta search + solve s | path s | end-to-end s | solver | path |\n");
+  std::printf(
+      "| mesh | alpha | views | beta | movement m | instance s | beta search + solve s | path s | "
+      "end-to-end s | solver | path |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
   std::map<int, std::vector<double>> end_to_end;
   std::map<int, std::vector<double>> view_counts, movement;
@@ -43,9 +45,12 @@ int main(int argc, char** argv) {
         plan = run_plan(o);
         double inst = 0, srch = 0, pth = 0;
         for (const auto& t : plan.times) {
-          if (t.stage.rfind("beta search", 0) == 0 || t.stage == "solve" || t.stage == "formulate") srch += t.seconds;
-          else if (t.stage == "path") pth += t.seconds;
-          else inst += t.seconds;
+          if (t.stage.rfind("beta search", 0) == 0 || t.stage == "solve" || t.stage == "formulate")
+            srch += t.seconds;
+          else if (t.stage == "path")
+            pth += t.seconds;
+          else
+            inst += t.seconds;
         }
         total.push_back(plan.seconds);
         instance.push_back(inst);
@@ -56,19 +61,23 @@ int main(int argc, char** argv) {
       end_to_end[alpha].push_back(e2e);
       view_counts[alpha].push_back(static_cast<double>(plan.views.size()));
       movement[alpha].push_back(plan.movement_cost_m());
-      std::printf("| %s | %d | %zu | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %s |\n", mesh.name.c_str(), alpha,
-                  plan.views.size(), plan.beta, plan.movement_cost_m(), bench::median(instance), bench::median(search),
-                  bench::median(path), e2e, status_name(plan.solution->status).c_str(),
+      std::printf("| %s | %d | %zu | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %s | %s |\n",
+                  mesh.name.c_str(), alpha, plan.views.size(), plan.beta, plan.movement_cost_m(),
+                  bench::median(instance), bench::median(search), bench::median(path), e2e,
+                  status_name(plan.solution->status).c_str(),
                   plan.path.optimal ? "optimal" : "heuristic");
       std::fflush(stdout);
     }
   }
-  std::printf("\n| alpha | objects | views mean | movement m mean | end-to-end median s | max s |\n|---:|---:|---:|---:|---:|---:|\n");
+  std::printf(
+      "\n| alpha | objects | views mean | movement m mean | end-to-end median s | max s "
+      "|\n|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& [alpha, times] : end_to_end) {
     double vm = 0, mm = 0;
     for (double v : view_counts[alpha]) vm += v;
     for (double v : movement[alpha]) mm += v;
-    std::printf("| %d | %zu | %.1f | %.3f | %.3f | %.3f |\n", alpha, times.size(), vm / times.size(), mm / times.size(),
-                bench::median(times), *std::max_element(times.begin(), times.end()));
+    std::printf("| %d | %zu | %.1f | %.3f | %.3f | %.3f |\n", alpha, times.size(),
+                vm / times.size(), mm / times.size(), bench::median(times),
+                *std::max_element(times.begin(), times.end()));
   }
 }

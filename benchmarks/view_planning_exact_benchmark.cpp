@@ -2,8 +2,8 @@
 // solved to optimality) on the public meshes, alpha 1-7. Every probe of the own search is solved
 // again by CBC on the same formulated model (CBC with its own presolve, ours with osvp's), side by
 // side in one process: where both prove, status and objective must agree (a probe one side ends
-// at the time limit is counted apart, and checked against the other side's proof); the geometric-mean time ratio own/CBC is
-// taken over all probes.
+// at the time limit is counted apart, and checked against the other side's proof); the
+// geometric-mean time ratio own/CBC is taken over all probes.
 //
 // Usage: osvp_bench_exact_views [--meshes DIR] [--filter REGEX] [--alphas 1-7] [--time-limit S]
 //                               [--views FILE] [--probes]
@@ -21,7 +21,8 @@
 
 int main(int argc, char** argv) {
   using namespace osvp;
-  std::string cache = bench::default_mesh_cache(), filter = ".", views = bench::shared_dir() + "/reference/hemisphere/144.txt";
+  std::string cache = bench::default_mesh_cache(), filter = ".",
+              views = bench::shared_dir() + "/reference/hemisphere/144.txt";
   int alpha_lo = 1, alpha_hi = 7;
   double time_limit = 600;
   bool print_probes = false;
@@ -36,7 +37,9 @@ int main(int argc, char** argv) {
     if (a == "--probes") print_probes = true;
   }
   const std::regex pattern(filter);
-  std::printf("| mesh | alpha | probes | beta | views | own s | cbc s | own/cbc | agree |\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  std::printf(
+      "| mesh | alpha | probes | beta | views | own s | cbc s | own/cbc | agree "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
   std::vector<double> ratios;
   int probes = 0, disagreements = 0, cbc_unknown = 0, own_unknown = 0;
   std::vector<std::string> probe_lines;
@@ -55,7 +58,8 @@ int main(int argc, char** argv) {
       so.time_limit_seconds = time_limit;
       BranchAndBoundBackend own;
       CbcBackend cbc;
-      const BetaSearchResult search = search_beta(raw, f, own, so, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = true});
+      const BetaSearchResult search = search_beta(
+          raw, f, own, so, {.mode = BetaSearchMode::kPaperGrid, .optimal_probes = true});
       double own_total = 0, cbc_total = 0;
       bool agree = true, unproved = false;
       for (const BetaProbe& p : search.probes) {
@@ -67,17 +71,21 @@ int main(int argc, char** argv) {
         // Only two proofs can contradict each other; a probe that one side ended at the time
         // limit is counted apart, and still contradicts the other side's proof if its incumbent
         // beats a proved optimum or exists where infeasibility was proved.
-        const auto proved = [](SolveStatus s) { return s == SolveStatus::kOptimal || s == SolveStatus::kInfeasible; };
+        const auto proved = [](SolveStatus s) {
+          return s == SolveStatus::kOptimal || s == SolveStatus::kInfeasible;
+        };
         const auto refutes = [](const Solution& incumbent, SolveStatus proof, double optimum) {
           return has_solution(incumbent.status) &&
-                 (proof == SolveStatus::kInfeasible || (proof == SolveStatus::kOptimal && incumbent.objective < optimum));
+                 (proof == SolveStatus::kInfeasible ||
+                  (proof == SolveStatus::kOptimal && incumbent.objective < optimum));
         };
         Solution own_result;
         own_result.status = p.status;
         own_result.objective = p.objective;
         bool contradiction = false;
         if (proved(c.status) && proved(p.status)) {
-          contradiction = c.status != p.status || (has_solution(p.status) && c.objective != p.objective);
+          contradiction =
+              c.status != p.status || (has_solution(p.status) && c.objective != p.objective);
         } else {
           unproved = true;
           if (!proved(c.status)) ++cbc_unknown;
@@ -95,23 +103,30 @@ int main(int argc, char** argv) {
         ratios.push_back(std::max(p.seconds, 1e-4) / std::max(tc, 1e-4));
         if (print_probes) {
           char line[256];
-          std::snprintf(line, sizeof line, "| %s | %d | %.1f | %s %.0f | %s %.0f | %.3f | %.3f |", mesh.name.c_str(), alpha,
-                        p.beta, status_name(p.status).c_str(), p.objective, status_name(c.status).c_str(), c.objective,
-                        p.seconds, tc);
+          std::snprintf(line, sizeof line, "| %s | %d | %.1f | %s %.0f | %s %.0f | %.3f | %.3f |",
+                        mesh.name.c_str(), alpha, p.beta, status_name(p.status).c_str(),
+                        p.objective, status_name(c.status).c_str(), c.objective, p.seconds, tc);
           probe_lines.push_back(line);
         }
       }
-      std::printf("| %s | %d | %zu | %.1f | %zu | %.3f | %.3f | %.3f | %s |\n", mesh.name.c_str(), alpha, search.probes.size(),
-                  search.beta, search.solution.columns.size(), own_total, cbc_total, own_total / std::max(cbc_total, 1e-9),
-                  !agree ? "NO" : unproved ? "yes (unproved probes)" : "yes");
+      std::printf("| %s | %d | %zu | %.1f | %zu | %.3f | %.3f | %.3f | %s |\n", mesh.name.c_str(),
+                  alpha, search.probes.size(), search.beta, search.solution.columns.size(),
+                  own_total, cbc_total, own_total / std::max(cbc_total, 1e-9),
+                  !agree     ? "NO"
+                  : unproved ? "yes (unproved probes)"
+                             : "yes");
       std::fflush(stdout);
     }
   }
   if (print_probes) {
-    std::printf("\n| mesh | alpha | beta | own | cbc | own s | cbc s |\n|---|---:|---:|---|---|---:|---:|\n");
+    std::printf(
+        "\n| mesh | alpha | beta | own | cbc | own s | cbc s "
+        "|\n|---|---:|---:|---|---|---:|---:|\n");
     for (const auto& l : probe_lines) std::printf("%s\n", l.c_str());
   }
-  std::printf("\n%d probes, %d disagreements, %d CBC and %d own probes without proof; geometric-mean time ratio "
-              "own/CBC over probes: %.3f (per-probe floor 0.1 ms, time limit %.0f s)\n",
-              probes, disagreements, cbc_unknown, own_unknown, bench::geometric_mean(ratios), time_limit);
+  std::printf(
+      "\n%d probes, %d disagreements, %d CBC and %d own probes without proof; geometric-mean time "
+      "ratio "
+      "own/CBC over probes: %.3f (per-probe floor 0.1 ms, time limit %.0f s)\n",
+      probes, disagreements, cbc_unknown, own_unknown, bench::geometric_mean(ratios), time_limit);
 }

@@ -20,7 +20,8 @@ CoverageMatrix CoverageMatrix::from_rows(std::int32_t num_columns,
   return from_csr(num_columns, std::move(row_start), std::move(columns));
 }
 
-CoverageMatrix CoverageMatrix::from_csr(std::int32_t num_columns, std::vector<std::int64_t> row_start,
+CoverageMatrix CoverageMatrix::from_csr(std::int32_t num_columns,
+                                        std::vector<std::int64_t> row_start,
                                         std::vector<ColumnIndex> columns) {
   CoverageMatrix m;
   m.num_rows_ = static_cast<std::int32_t>(row_start.size()) - 1;
@@ -34,7 +35,8 @@ CoverageMatrix CoverageMatrix::from_csr(std::int32_t num_columns, std::vector<st
 void CoverageMatrix::build_columns() {
   column_start_.assign(static_cast<std::size_t>(num_columns_) + 1, 0);
   for (ColumnIndex c : row_columns_) {
-    if (c.value() >= 0 && c.value() < num_columns_) ++column_start_[static_cast<std::size_t>(c.value()) + 1];
+    if (c.value() >= 0 && c.value() < num_columns_)
+      ++column_start_[static_cast<std::size_t>(c.value()) + 1];
   }
   for (std::size_t j = 0; j < static_cast<std::size_t>(num_columns_); ++j)
     column_start_[j + 1] += column_start_[j];
@@ -43,7 +45,8 @@ void CoverageMatrix::build_columns() {
   for (std::int32_t i = 0; i < num_rows_; ++i) {
     for (std::int64_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
       const std::int32_t c = row_columns_[static_cast<std::size_t>(k)].value();
-      if (c >= 0 && c < num_columns_) column_rows_[static_cast<std::size_t>(next[c]++)] = RowIndex(i);
+      if (c >= 0 && c < num_columns_)
+        column_rows_[static_cast<std::size_t>(next[c]++)] = RowIndex(i);
     }
   }
 }
@@ -110,11 +113,14 @@ void normalize_and_validate(Instance& instance) {
 namespace {
 
 [[noreturn]] void invalid(const Instance& instance, const std::string& problem) {
-  throw InputError("instance " + (instance.name.empty() ? std::string("(unnamed)") : instance.name) +
-                   ": " + problem);
+  throw InputError("instance " +
+                   (instance.name.empty() ? std::string("(unnamed)") : instance.name) + ": " +
+                   problem);
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 
 }  // namespace
 
@@ -122,8 +128,10 @@ void validate_instance(const Instance& instance) {
   const std::int32_t m = instance.num_rows();
   const std::int32_t n = instance.num_columns();
   const auto& matrix = instance.matrix;
-  if (instance.cost.size() != n) invalid(instance, "number of costs differs from number of columns");
-  if (instance.demand.size() != m) invalid(instance, "number of demands differs from number of rows");
+  if (instance.cost.size() != n)
+    invalid(instance, "number of costs differs from number of columns");
+  if (instance.demand.size() != m)
+    invalid(instance, "number of demands differs from number of rows");
   for (RowIndex i : index_range<RowIndex>(m)) {
     const auto cols = matrix.columns_of(i);
     for (std::size_t k = 0; k < cols.size(); ++k) {
@@ -145,7 +153,8 @@ void validate_instance(const Instance& instance) {
   }
   for (ColumnIndex j : index_range<ColumnIndex>(n)) {
     const double c = instance.cost[j];
-    if (!std::isfinite(c)) invalid(instance, "column " + std::to_string(j.value()) + " has a non-finite cost");
+    if (!std::isfinite(c))
+      invalid(instance, "column " + std::to_string(j.value()) + " has a non-finite cost");
     if (c < 0) invalid(instance, "column " + std::to_string(j.value()) + " has a negative cost");
   }
   for (std::size_t k = 0; k < instance.fixed_columns.size(); ++k) {
@@ -157,15 +166,19 @@ void validate_instance(const Instance& instance) {
   }
   for (std::size_t k = 0; k < instance.conflicts.size(); ++k) {
     const auto& p = instance.conflicts[k];
-    if (p.first.value() < 0 || p.second.value() >= n || p.second.value() < 0 || p.first.value() >= n)
+    if (p.first.value() < 0 || p.second.value() >= n || p.second.value() < 0 ||
+        p.first.value() >= n)
       invalid(instance, "conflict (" + std::to_string(p.first.value()) + ", " +
                             std::to_string(p.second.value()) + ") out of range");
     if (!(p.first < p.second))
       invalid(instance, "conflict (" + std::to_string(p.first.value()) + ", " +
-                            std::to_string(p.second.value()) + ") is not between distinct columns in order");
-    if (k > 0 && !(instance.conflicts[k - 1] < p)) invalid(instance, "conflicts are not sorted and unique");
+                            std::to_string(p.second.value()) +
+                            ") is not between distinct columns in order");
+    if (k > 0 && !(instance.conflicts[k - 1] < p))
+      invalid(instance, "conflicts are not sorted and unique");
   }
-  if (!instance.view_positions.empty() && static_cast<std::int32_t>(instance.view_positions.size()) != n)
+  if (!instance.view_positions.empty() &&
+      static_cast<std::int32_t>(instance.view_positions.size()) != n)
     invalid(instance, "number of view positions differs from number of columns");
   if (!instance.view_orientations.empty() &&
       static_cast<std::int32_t>(instance.view_orientations.size()) != n)

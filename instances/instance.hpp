@@ -41,7 +41,9 @@ class CoverageMatrix {
 
   [[nodiscard]] std::int32_t num_rows() const { return num_rows_; }
   [[nodiscard]] std::int32_t num_columns() const { return num_columns_; }
-  [[nodiscard]] std::int64_t num_nonzeros() const { return static_cast<std::int64_t>(row_columns_.size()); }
+  [[nodiscard]] std::int64_t num_nonzeros() const {
+    return static_cast<std::int64_t>(row_columns_.size());
+  }
 
   [[nodiscard]] std::span<const ColumnIndex> columns_of(RowIndex row) const {
     const auto i = static_cast<std::size_t>(row.value());
@@ -72,7 +74,7 @@ class CoverageMatrix {
 };
 
 struct ConflictPair {
-  ColumnIndex first;   // first < second
+  ColumnIndex first;  // first < second
   ColumnIndex second;
   auto operator<=>(const ConflictPair&) const = default;
 };
@@ -83,8 +85,8 @@ using Provenance = std::vector<std::pair<std::string, std::string>>;
 struct Instance {
   std::string name;
   CoverageMatrix matrix;
-  ColumnVector<double> cost;             // >= 0, finite
-  RowVector<std::int32_t> demand;        // 0 <= demand_i <= row size
+  ColumnVector<double> cost;               // >= 0, finite
+  RowVector<std::int32_t> demand;          // 0 <= demand_i <= row size
   std::vector<ColumnIndex> fixed_columns;  // sorted, unique: x_j = 1
   std::vector<ConflictPair> conflicts;     // sorted, unique: x_a + x_b <= 1
 

@@ -23,10 +23,14 @@ int main(int argc, char** argv) {
   config.shared_dir = "../shared";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--meshes") config.mesh_cache = v;
-    else if (a == "--shared") config.shared_dir = v;
-    else if (a == "--out") config.out_dir = v;
-    else if (a == "--only") config.only = v;
+    if (a == "--meshes")
+      config.mesh_cache = v;
+    else if (a == "--shared")
+      config.shared_dir = v;
+    else if (a == "--out")
+      config.out_dir = v;
+    else if (a == "--only")
+      config.only = v;
     else if (a == "--alphas") {
       int lo = 1, hi = 7;
       if (std::sscanf(v.c_str(), "%d-%d", &lo, &hi) != 2 || lo < 1 || hi < lo) {
@@ -47,7 +51,8 @@ int main(int argc, char** argv) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<paper::Run> runs = paper::run_experiments(config);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::filesystem::create_directories(config.out_dir + "/data");
     std::filesystem::create_directories(config.out_dir + "/tables");
     write_file_atomically(config.out_dir + "/data/runs.csv", paper::runs_csv(runs));
@@ -55,13 +60,15 @@ int main(int argc, char** argv) {
     for (const auto& table : paper::paper_tables(runs, config)) {
       const std::string md = paper::to_markdown(table);
       write_file_atomically(config.out_dir + "/tables/" + table.name + ".md", md);
-      write_file_atomically(config.out_dir + "/tables/" + table.name + ".tex", paper::to_latex(table));
+      write_file_atomically(config.out_dir + "/tables/" + table.name + ".tex",
+                            paper::to_latex(table));
       all += md + "\n";
     }
     for (const auto& [name, content] : paper::figure_data(runs, config))
       write_file_atomically(config.out_dir + "/data/" + name, content);
-    all += "Experiments: " + std::to_string(runs.size()) + " plans in " + std::to_string(static_cast<int>(seconds)) +
-           " s. Versions: " + versions_json().dump() + "\n";
+    all += "Experiments: " + std::to_string(runs.size()) + " plans in " +
+           std::to_string(static_cast<int>(seconds)) + " s. Versions: " + versions_json().dump() +
+           "\n";
     write_file_atomically(config.out_dir + "/tables/all.md", all);
     std::cout << all;
   } catch (const InputError& e) {

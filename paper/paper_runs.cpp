@@ -40,7 +40,8 @@ std::vector<MeshFile> public_meshes(const PaperConfig& c) {
     std::getline(ss, path, '\t');
     if (name.empty() || !std::regex_search(name, only)) continue;
     const std::string file = c.mesh_cache + "/" + name + path.substr(path.rfind('.'));
-    if (!std::filesystem::exists(file)) throw InputError(file, 0, "missing: run scripts/fetch-meshes.sh first");
+    if (!std::filesystem::exists(file))
+      throw InputError(file, 0, "missing: run scripts/fetch-meshes.sh first");
     out.push_back({name, file});
   }
   return out;
@@ -64,8 +65,8 @@ std::vector<Eigen::Vector3d> positions_of(const PlanResult& plan) {
   return p;
 }
 
-Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const std::string& object, const std::string& experiment,
-             const std::string& variant, int alpha) {
+Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const std::string& object,
+             const std::string& experiment, const std::string& variant, int alpha) {
   Run r;
   r.object = object;
   r.experiment = experiment;
@@ -84,16 +85,19 @@ Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const std::stri
 }
 
 // The plan's outputs (plan.svg, PLY, ...) and gnuplot data for the 3-D view-configuration figure.
-void write_view_configuration(const PlanResult& plan, const std::string& out_dir, const std::string& object) {
+void write_view_configuration(const PlanResult& plan, const std::string& out_dir,
+                              const std::string& object) {
   write_plan_outputs(plan, out_dir + "/plans/" + object);
   std::string views, voxels, path;
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
     const auto& p = plan.views[k].position;
-    views += format_double(p.x()) + " " + format_double(p.y()) + " " + format_double(p.z()) + " " + std::to_string(k + 1) + "\n";
+    views += format_double(p.x()) + " " + format_double(p.y()) + " " + format_double(p.z()) + " " +
+             std::to_string(k + 1) + "\n";
   }
   for (const auto& c : plan.built.voxels.centres)
     voxels += format_double(c.x()) + " " + format_double(c.y()) + " " + format_double(c.z()) + "\n";
-  for (const auto& w : plan.waypoints) path += format_double(w.x()) + " " + format_double(w.y()) + " " + format_double(w.z()) + "\n";
+  for (const auto& w : plan.waypoints)
+    path += format_double(w.x()) + " " + format_double(w.y()) + " " + format_double(w.z()) + "\n";
   std::filesystem::create_directories(out_dir + "/data");
   write_file_atomically(out_dir + "/data/views_" + object + ".dat", views);
   write_file_atomically(out_dir + "/data/voxels_" + object + ".dat", voxels);
@@ -101,9 +105,10 @@ void write_view_configuration(const PlanResult& plan, const std::string& out_dir
 }
 
 void progress(const Run& r) {
-  std::fprintf(stderr, "paper: %-12s %-7s %-12s alpha %d: %2d views, %.3f m, share>=2 %.3f, %.2f s\n", r.object.c_str(),
-               r.experiment.c_str(), r.variant.c_str(), r.alpha, r.views, r.movement_m, r.proxies.share_seen_by_2,
-               r.plan_seconds);
+  std::fprintf(stderr,
+               "paper: %-12s %-7s %-12s alpha %d: %2d views, %.3f m, share>=2 %.3f, %.2f s\n",
+               r.object.c_str(), r.experiment.c_str(), r.variant.c_str(), r.alpha, r.views,
+               r.movement_m, r.proxies.share_seen_by_2, r.plan_seconds);
 }
 
 }  // namespace
@@ -134,14 +139,17 @@ std::vector<Run> run_experiments(const PaperConfig& c) {
         rnd.planner = PlannerKind::kRandom;
         rnd.count = count;
         rnd.seed = static_cast<std::uint64_t>(seed);
-        runs.push_back(evaluate(run_plan(rnd), truth, mesh.name, "random", "seed " + std::to_string(seed), alpha));
+        runs.push_back(evaluate(run_plan(rnd), truth, mesh.name, "random",
+                                "seed " + std::to_string(seed), alpha));
       }
       PlanOptions pat = o;
       pat.planner = PlannerKind::kPattern;
       pat.count = count;
       pat.pattern_file = pattern_for(c, count);
       runs.push_back(evaluate(run_plan(pat), truth, mesh.name, "pattern",
-                              pat.pattern_file.empty() ? "tammes " + std::to_string(count) : std::to_string(count) + ".txt", alpha));
+                              pat.pattern_file.empty() ? "tammes " + std::to_string(count)
+                                                       : std::to_string(count) + ".txt",
+                              alpha));
       progress(runs.back());
     }
     // Prior quality: plan on a degraded copy of the truth, evaluate on the truth.
@@ -159,19 +167,25 @@ std::vector<Run> run_experiments(const PaperConfig& c) {
 
 std::string runs_csv(const std::vector<Run>& runs) {
   std::ostringstream out;
-  out << "object,experiment,variant,alpha,views,beta,movement_m,plan_s,solver_status,path_optimal,exposed_voxels,"
-         "share_seen_by_1,share_seen_by_2,share_seen_by_alpha,mean_widest_baseline_deg,mean_dispersion_deg,"
+  out << "object,experiment,variant,alpha,views,beta,movement_m,plan_s,solver_status,path_optimal,"
+         "exposed_voxels,"
+         "share_seen_by_1,share_seen_by_2,share_seen_by_alpha,mean_widest_baseline_deg,mean_"
+         "dispersion_deg,"
          "share_baseline_above_30deg,min_nearest_view_m,mean_nearest_view_m\n";
   for (const Run& r : runs) {
     const auto& p = r.proxies;
     const double m = p.metres_per_unit;
-    out << r.object << ',' << r.experiment << ",\"" << r.variant << "\"," << r.alpha << ',' << r.views << ','
-        << format_double(r.beta) << ',' << format_double(r.movement_m) << ',' << format_fixed(r.plan_seconds, 3) << ','
-        << r.solver_status << ',' << (r.path_optimal ? "yes" : "no") << ',' << p.exposed_voxels << ','
+    out << r.object << ',' << r.experiment << ",\"" << r.variant << "\"," << r.alpha << ','
+        << r.views << ',' << format_double(r.beta) << ',' << format_double(r.movement_m) << ','
+        << format_fixed(r.plan_seconds, 3) << ',' << r.solver_status << ','
+        << (r.path_optimal ? "yes" : "no") << ',' << p.exposed_voxels << ','
         << format_double(p.share_seen_by_1) << ',' << format_double(p.share_seen_by_2) << ','
-        << format_double(p.share_seen_by_alpha) << ',' << format_double(p.mean_widest_baseline_degrees) << ','
-        << format_double(p.mean_dispersion_degrees) << ',' << format_double(p.share_baseline_above_threshold) << ','
-        << format_double(p.min_nearest_view_distance * m) << ',' << format_double(p.mean_nearest_view_distance * m) << '\n';
+        << format_double(p.share_seen_by_alpha) << ','
+        << format_double(p.mean_widest_baseline_degrees) << ','
+        << format_double(p.mean_dispersion_degrees) << ','
+        << format_double(p.share_baseline_above_threshold) << ','
+        << format_double(p.min_nearest_view_distance * m) << ','
+        << format_double(p.mean_nearest_view_distance * m) << '\n';
   }
   return out.str();
 }

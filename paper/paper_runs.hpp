@@ -29,14 +29,14 @@ struct Run {
 };
 
 struct PaperConfig {
-  std::string mesh_cache;   // scripts/fetch-meshes.sh's directory
-  std::string shared_dir;   // ../shared: the mesh list, the authors' view patterns
-  std::string out_dir;      // paper/out
+  std::string mesh_cache;  // scripts/fetch-meshes.sh's directory
+  std::string shared_dir;  // ../shared: the mesh list, the authors' view patterns
+  std::string out_dir;     // paper/out
   std::vector<int> alphas{1, 2, 3, 4, 5, 6, 7};
   int random_seeds = 3;
   int prior_alpha = 6;
   std::vector<std::string> degradations{"cut:+z:0.25", "noise:0.03:1", "coarse:16"};
-  std::string only;         // regex over object names, empty = all
+  std::string only;  // regex over object names, empty = all
 };
 
 std::vector<Run> run_experiments(const PaperConfig& config);

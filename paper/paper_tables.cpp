@@ -15,7 +15,8 @@ using Getter = std::function<double(const Run&)>;
 
 // Per object, the value of `get` over the runs that match (averaged over variants such as seeds),
 // in object order; objects missing a run are skipped consistently by the caller.
-std::map<std::string, double> per_object(const std::vector<Run>& runs, const std::string& experiment, int alpha,
+std::map<std::string, double> per_object(const std::vector<Run>& runs,
+                                         const std::string& experiment, int alpha,
                                          const Getter& get, const std::string& variant = "*") {
   std::map<std::string, std::vector<double>> values;
   for (const Run& r : runs)
@@ -46,7 +47,8 @@ std::pair<std::vector<double>, std::vector<double>> paired(const std::map<std::s
 
 std::string mean_sd(const std::vector<double>& v, int decimals) {
   if (v.empty()) return "-";
-  return format_fixed(mean_of(v), decimals) + " ± " + format_fixed(standard_deviation_of(v), decimals);
+  return format_fixed(mean_of(v), decimals) + " ± " +
+         format_fixed(standard_deviation_of(v), decimals);
 }
 
 std::string p_value(const std::pair<std::vector<double>, std::vector<double>>& pairs) {
@@ -63,8 +65,12 @@ const Getter kShare1 = [](const Run& r) { return r.proxies.share_seen_by_1; };
 const Getter kShare2 = [](const Run& r) { return r.proxies.share_seen_by_2; };
 const Getter kShareAlpha = [](const Run& r) { return r.proxies.share_seen_by_alpha; };
 const Getter kBaseline = [](const Run& r) { return r.proxies.mean_widest_baseline_degrees; };
-const Getter kMinNn = [](const Run& r) { return r.proxies.min_nearest_view_distance * r.proxies.metres_per_unit; };
-const Getter kMeanNn = [](const Run& r) { return r.proxies.mean_nearest_view_distance * r.proxies.metres_per_unit; };
+const Getter kMinNn = [](const Run& r) {
+  return r.proxies.min_nearest_view_distance * r.proxies.metres_per_unit;
+};
+const Getter kMeanNn = [](const Run& r) {
+  return r.proxies.mean_nearest_view_distance * r.proxies.metres_per_unit;
+};
 
 std::string latex_escape(const std::string& s) {
   std::string out;
@@ -115,10 +121,11 @@ std::string to_markdown(const Table& t) {
 
 std::string to_latex(const Table& t) {
   std::ostringstream out;
-  out << "\\begin{table}[t]\n\\centering\n\\caption{" << latex_escape(t.caption) << "}\n\\label{tab:" << t.name
-      << "}\n\\resizebox{\\linewidth}{!}{\n\\begin{tabular}{l" << std::string(t.header.size() - 1, 'r')
-      << "}\n\\toprule\n";
-  for (std::size_t k = 0; k < t.header.size(); ++k) out << (k ? " & " : "") << latex_escape(t.header[k]);
+  out << "\\begin{table}[t]\n\\centering\n\\caption{" << latex_escape(t.caption)
+      << "}\n\\label{tab:" << t.name << "}\n\\resizebox{\\linewidth}{!}{\n\\begin{tabular}{l"
+      << std::string(t.header.size() - 1, 'r') << "}\n\\toprule\n";
+  for (std::size_t k = 0; k < t.header.size(); ++k)
+    out << (k ? " & " : "") << latex_escape(t.header[k]);
   out << " \\\\\n\\midrule\n";
   for (const auto& row : t.rows) {
     for (std::size_t k = 0; k < row.size(); ++k) out << (k ? " & " : "") << latex_escape(row[k]);
@@ -134,12 +141,25 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
     Table t;
     t.name = "table1_alpha";
     t.caption =
-        "Table I analogue: multi-view constraints, alpha 1-7, over the public meshes (mean ± sd over objects). "
-        "Coverage columns are geometric proxies on the true mesh (share of exposed voxels seen by >= k planned views; "
-        "mean widest baseline between two views of a voxel), not PSNR/SSIM. p: paired t-test against the previous "
+        "Table I analogue: multi-view constraints, alpha 1-7, over the public meshes (mean ± sd "
+        "over objects). "
+        "Coverage columns are geometric proxies on the true mesh (share of exposed voxels seen by "
+        ">= k planned views; "
+        "mean widest baseline between two views of a voxel), not PSNR/SSIM. p: paired t-test "
+        "against the previous "
         "alpha (★: p < 0.05).";
-    t.header = {"α", "views", "paper views", "movement (m)", "paper movement (m)", "planning time (s)",
-                "seen ≥ 1", "seen ≥ 2", "seen ≥ α", "widest baseline (deg)", "p seen ≥ 2", "p baseline"};
+    t.header = {"α",
+                "views",
+                "paper views",
+                "movement (m)",
+                "paper movement (m)",
+                "planning time (s)",
+                "seen ≥ 1",
+                "seen ≥ 2",
+                "seen ≥ α",
+                "widest baseline (deg)",
+                "p seen ≥ 2",
+                "p baseline"};
     for (int a : c.alphas) {
       auto views = per_object(runs, "ours", a, kViews);
       std::vector<std::string> row{std::to_string(a),
@@ -156,8 +176,10 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
         row.push_back("-");
         row.push_back("-");
       } else {
-        row.push_back(p_value(paired(per_object(runs, "ours", a, kShare2), per_object(runs, "ours", a - 1, kShare2))));
-        row.push_back(p_value(paired(per_object(runs, "ours", a, kBaseline), per_object(runs, "ours", a - 1, kBaseline))));
+        row.push_back(p_value(paired(per_object(runs, "ours", a, kShare2),
+                                     per_object(runs, "ours", a - 1, kShare2))));
+        row.push_back(p_value(paired(per_object(runs, "ours", a, kBaseline),
+                                     per_object(runs, "ours", a - 1, kBaseline))));
       }
       t.rows.push_back(row);
     }
@@ -167,11 +189,24 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
     Table t;
     t.name = "ablation_beta";
     t.caption =
-        "Distance-constraint ablation: the beta of the search (β*) versus beta = 0, mean ± sd over objects. "
-        "Nearest-neighbour distances of the chosen views in metres; coverage proxies on the true mesh. "
+        "Distance-constraint ablation: the beta of the search (β*) versus beta = 0, mean ± sd over "
+        "objects. "
+        "Nearest-neighbour distances of the chosen views in metres; coverage proxies on the true "
+        "mesh. "
         "p: paired t-test of the minimum nearest-neighbour distance (★: p < 0.05).";
-    t.header = {"α", "β*", "views β*", "views β=0", "min NN β* (m)", "min NN β=0 (m)", "mean NN β* (m)",
-                "mean NN β=0 (m)", "seen ≥ α β*", "seen ≥ α β=0", "baseline β* (deg)", "baseline β=0 (deg)", "p min NN"};
+    t.header = {"α",
+                "β*",
+                "views β*",
+                "views β=0",
+                "min NN β* (m)",
+                "min NN β=0 (m)",
+                "mean NN β* (m)",
+                "mean NN β=0 (m)",
+                "seen ≥ α β*",
+                "seen ≥ α β=0",
+                "baseline β* (deg)",
+                "baseline β=0 (deg)",
+                "p min NN"};
     const Getter beta = [](const Run& r) { return r.beta; };
     for (int a : c.alphas) {
       t.rows.push_back({std::to_string(a), mean_sd(values_of(per_object(runs, "ours", a, beta)), 2),
@@ -185,7 +220,8 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                         mean_sd(values_of(per_object(runs, "beta0", a, kShareAlpha)), 3),
                         mean_sd(values_of(per_object(runs, "ours", a, kBaseline)), 1),
                         mean_sd(values_of(per_object(runs, "beta0", a, kBaseline)), 1),
-                        p_value(paired(per_object(runs, "ours", a, kMinNn), per_object(runs, "beta0", a, kMinNn)))});
+                        p_value(paired(per_object(runs, "ours", a, kMinNn),
+                                       per_object(runs, "beta0", a, kMinNn)))});
     }
     tables.push_back(t);
   }
@@ -193,83 +229,113 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
     Table t;
     t.name = "baselines";
     t.caption =
-        "Baselines at matched view counts: ours, random (start view + count-1 random candidates, mean over " +
+        "Baselines at matched view counts: ours, random (start view + count-1 random candidates, "
+        "mean over " +
         std::to_string(c.random_seeds) +
-        " seeds) and a fixed hemisphere pattern (PRV-style, the authors' N-view patterns), all ordered by the same "
+        " seeds) and a fixed hemisphere pattern (PRV-style, the authors' N-view patterns), all "
+        "ordered by the same "
         "path solver; mean over objects. Coverage proxies on the true mesh.";
-    t.header = {"α", "views", "movement ours (m)", "movement random (m)", "movement pattern (m)", "seen ≥ 2 ours",
-                "seen ≥ 2 random", "seen ≥ 2 pattern", "seen ≥ α ours", "seen ≥ α random", "seen ≥ α pattern",
+    t.header = {"α",
+                "views",
+                "movement ours (m)",
+                "movement random (m)",
+                "movement pattern (m)",
+                "seen ≥ 2 ours",
+                "seen ≥ 2 random",
+                "seen ≥ 2 pattern",
+                "seen ≥ α ours",
+                "seen ≥ α random",
+                "seen ≥ α pattern",
                 "p seen ≥ α ours vs random"};
     for (int a : c.alphas) {
-      t.rows.push_back({std::to_string(a), mean_sd(values_of(per_object(runs, "ours", a, kViews)), 1),
-                        format_fixed(mean_of(values_of(per_object(runs, "ours", a, kMovement))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "random", a, kMovement))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kMovement))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "ours", a, kShare2))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "random", a, kShare2))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kShare2))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "ours", a, kShareAlpha))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "random", a, kShareAlpha))), 3),
-                        format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kShareAlpha))), 3),
-                        p_value(paired(per_object(runs, "ours", a, kShareAlpha), per_object(runs, "random", a, kShareAlpha)))});
+      t.rows.push_back(
+          {std::to_string(a), mean_sd(values_of(per_object(runs, "ours", a, kViews)), 1),
+           format_fixed(mean_of(values_of(per_object(runs, "ours", a, kMovement))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "random", a, kMovement))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kMovement))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "ours", a, kShare2))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "random", a, kShare2))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kShare2))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "ours", a, kShareAlpha))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "random", a, kShareAlpha))), 3),
+           format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kShareAlpha))), 3),
+           p_value(paired(per_object(runs, "ours", a, kShareAlpha),
+                          per_object(runs, "random", a, kShareAlpha)))});
     }
     tables.push_back(t);
   }
   {
     Table t;
     t.name = "prior_quality";
-    t.caption = "Prior quality (the paper's failure case): plans at alpha " + std::to_string(c.prior_alpha) +
-                " from the true mesh and from degraded priors (a part cut away, surface noise, coarse blobby "
-                "geometry), all evaluated on the true mesh; mean ± sd over objects. p: paired t-test of seen ≥ α "
+    t.caption = "Prior quality (the paper's failure case): plans at alpha " +
+                std::to_string(c.prior_alpha) +
+                " from the true mesh and from degraded priors (a part cut away, surface noise, "
+                "coarse blobby "
+                "geometry), all evaluated on the true mesh; mean ± sd over objects. p: paired "
+                "t-test of seen ≥ α "
                 "against planning on the truth (★: p < 0.05).";
-    t.header = {"prior", "views", "movement (m)", "seen ≥ 1", "seen ≥ 2", "seen ≥ α", "widest baseline (deg)", "p seen ≥ α"};
+    t.header = {"prior",    "views",    "movement (m)",          "seen ≥ 1",
+                "seen ≥ 2", "seen ≥ α", "widest baseline (deg)", "p seen ≥ α"};
     const auto truth_share = per_object(runs, "ours", c.prior_alpha, kShareAlpha);
-    t.rows.push_back({"true mesh", mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kViews)), 1),
-                      mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kMovement)), 3),
-                      mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kShare1)), 3),
-                      mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kShare2)), 3),
-                      mean_sd(values_of(truth_share), 3),
-                      mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kBaseline)), 1), "-"});
+    t.rows.push_back(
+        {"true mesh", mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kViews)), 1),
+         mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kMovement)), 3),
+         mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kShare1)), 3),
+         mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kShare2)), 3),
+         mean_sd(values_of(truth_share), 3),
+         mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kBaseline)), 1), "-"});
     for (const std::string& spec : c.degradations) {
       const auto share = per_object(runs, "prior", c.prior_alpha, kShareAlpha, spec);
-      t.rows.push_back({spec, mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kViews, spec)), 1),
-                        mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kMovement, spec)), 3),
-                        mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kShare1, spec)), 3),
-                        mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kShare2, spec)), 3),
-                        mean_sd(values_of(share), 3),
-                        mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kBaseline, spec)), 1),
-                        p_value(paired(share, truth_share))});
+      t.rows.push_back(
+          {spec, mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kViews, spec)), 1),
+           mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kMovement, spec)), 3),
+           mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kShare1, spec)), 3),
+           mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kShare2, spec)), 3),
+           mean_sd(values_of(share), 3),
+           mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kBaseline, spec)), 1),
+           p_value(paired(share, truth_share))});
     }
     tables.push_back(t);
   }
   return tables;
 }
 
-std::vector<std::pair<std::string, std::string>> figure_data(const std::vector<Run>& runs, const PaperConfig& c) {
+std::vector<std::pair<std::string, std::string>> figure_data(const std::vector<Run>& runs,
+                                                             const PaperConfig& c) {
   std::vector<std::pair<std::string, std::string>> files;
   std::ostringstream alpha;
-  alpha << "# alpha views_mean views_sd paper_views movement_mean movement_sd paper_movement random_movement "
-           "pattern_movement beta0_views share2_ours share2_beta0 share2_random share2_pattern shareA_ours shareA_beta0 "
+  alpha << "# alpha views_mean views_sd paper_views movement_mean movement_sd paper_movement "
+           "random_movement "
+           "pattern_movement beta0_views share2_ours share2_beta0 share2_random share2_pattern "
+           "shareA_ours shareA_beta0 "
            "shareA_random shareA_pattern minnn_ours minnn_beta0 baseline_ours baseline_beta0\n";
   for (int a : c.alphas) {
-    auto m = [&](const char* e, const Getter& g) { return format_double(mean_of(values_of(per_object(runs, e, a, g)))); };
+    auto m = [&](const char* e, const Getter& g) {
+      return format_double(mean_of(values_of(per_object(runs, e, a, g))));
+    };
     auto sd = [&](const char* e, const Getter& g) {
       return format_double(standard_deviation_of(values_of(per_object(runs, e, a, g))));
     };
-    alpha << a << ' ' << m("ours", kViews) << ' ' << sd("ours", kViews) << ' ' << (a <= 7 ? kPaperViews[a - 1] : NAN)
-          << ' ' << m("ours", kMovement) << ' ' << sd("ours", kMovement) << ' ' << (a <= 7 ? kPaperMovementM[a - 1] : NAN)
-          << ' ' << m("random", kMovement) << ' ' << m("pattern", kMovement) << ' ' << m("beta0", kViews) << ' '
-          << m("ours", kShare2) << ' ' << m("beta0", kShare2) << ' ' << m("random", kShare2) << ' ' << m("pattern", kShare2)
-          << ' ' << m("ours", kShareAlpha) << ' ' << m("beta0", kShareAlpha) << ' ' << m("random", kShareAlpha) << ' '
-          << m("pattern", kShareAlpha) << ' ' << m("ours", kMinNn) << ' ' << m("beta0", kMinNn) << ' '
-          << m("ours", kBaseline) << ' ' << m("beta0", kBaseline) << '\n';
+    alpha << a << ' ' << m("ours", kViews) << ' ' << sd("ours", kViews) << ' '
+          << (a <= 7 ? kPaperViews[a - 1] : NAN) << ' ' << m("ours", kMovement) << ' '
+          << sd("ours", kMovement) << ' ' << (a <= 7 ? kPaperMovementM[a - 1] : NAN) << ' '
+          << m("random", kMovement) << ' ' << m("pattern", kMovement) << ' ' << m("beta0", kViews)
+          << ' ' << m("ours", kShare2) << ' ' << m("beta0", kShare2) << ' ' << m("random", kShare2)
+          << ' ' << m("pattern", kShare2) << ' ' << m("ours", kShareAlpha) << ' '
+          << m("beta0", kShareAlpha) << ' ' << m("random", kShareAlpha) << ' '
+          << m("pattern", kShareAlpha) << ' ' << m("ours", kMinNn) << ' ' << m("beta0", kMinNn)
+          << ' ' << m("ours", kBaseline) << ' ' << m("beta0", kBaseline) << '\n';
   }
   files.emplace_back("alpha.dat", alpha.str());
   std::ostringstream prior;
-  prior << "# prior share1 share2 shareA (means over objects, plans at alpha " << c.prior_alpha << ", evaluated on the truth)\n";
+  prior << "# prior share1 share2 shareA (means over objects, plans at alpha " << c.prior_alpha
+        << ", evaluated on the truth)\n";
   auto line = [&](const std::string& label, const char* e, const std::string& variant) {
-    auto m = [&](const Getter& g) { return format_double(mean_of(values_of(per_object(runs, e, c.prior_alpha, g, variant)))); };
-    prior << '"' << label << "\" " << m(kShare1) << ' ' << m(kShare2) << ' ' << m(kShareAlpha) << '\n';
+    auto m = [&](const Getter& g) {
+      return format_double(mean_of(values_of(per_object(runs, e, c.prior_alpha, g, variant))));
+    };
+    prior << '"' << label << "\" " << m(kShare1) << ' ' << m(kShare2) << ' ' << m(kShareAlpha)
+          << '\n';
   };
   line("true mesh", "ours", "*");
   for (const auto& spec : c.degradations) line(spec, "prior", spec);

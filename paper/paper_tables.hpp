@@ -12,7 +12,7 @@
 namespace osvp::paper {
 
 struct Table {
-  std::string name;     // file stem
+  std::string name;  // file stem
   std::string caption;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
@@ -24,7 +24,8 @@ std::string to_latex(const Table& table);
 std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig& config);
 
 // gnuplot data files (name -> content) for the figures.
-std::vector<std::pair<std::string, std::string>> figure_data(const std::vector<Run>& runs, const PaperConfig& config);
+std::vector<std::pair<std::string, std::string>> figure_data(const std::vector<Run>& runs,
+                                                             const PaperConfig& config);
 
 // The paper's Table I means, for comparison (views and movement cost in metres per alpha 1-7).
 inline constexpr double kPaperViews[7] = {6.8, 12.8, 17.8, 22.5, 28.7, 34.1, 38.8};

@@ -4,8 +4,8 @@
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
 #include "solvers/greedy.hpp"
-#include "solvers/lp/lp_ipopt.hpp"
 #include "solvers/local_search.hpp"
+#include "solvers/lp/lp_ipopt.hpp"
 
 namespace osvp {
 namespace {
@@ -22,12 +22,17 @@ std::unique_ptr<Backend> make_one() {
 
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
-      {{"greedy", "cost per unit of needed coverage, then redundancy removal", false}, &make_one<GreedyBackend>},
+      {{"greedy", "cost per unit of needed coverage, then redundancy removal", false},
+       &make_one<GreedyBackend>},
       {{"exact", "own LP-based branch-and-bound (proves optimality and infeasibility)", true},
        &make_one<BranchAndBoundBackend>},
-      {{"cbc", "COIN-OR CBC through its library (reference exact solver)", true}, &make_one<CbcBackend>},
-      {{"lp-ipopt", "LP relaxation by Ipopt, certified dual bound, threshold and randomized rounding", false}, &make_one<LpIpoptBackend>},
-      {{"local-search", "row- and conflict-weighting local search (RWLS-style) from greedy", false}, &make_one<LocalSearchBackend>},
+      {{"cbc", "COIN-OR CBC through its library (reference exact solver)", true},
+       &make_one<CbcBackend>},
+      {{"lp-ipopt",
+        "LP relaxation by Ipopt, certified dual bound, threshold and randomized rounding", false},
+       &make_one<LpIpoptBackend>},
+      {{"local-search", "row- and conflict-weighting local search (RWLS-style) from greedy", false},
+       &make_one<LocalSearchBackend>},
   };
   return entries;
 }

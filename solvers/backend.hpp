@@ -29,7 +29,7 @@ struct SolverOptions {
   // it is also proved optimal). Feasibility probes of the beta search use it.
   bool stop_at_first_solution = false;
   // Exact back ends: a known feasible selection to start from (e.g. from the local search).
-  std::optional<std::vector<ColumnIndex>> initial_solution;
+  std::optional<std::vector<ColumnIndex>> initial_solution = std::nullopt;
   // Set asynchronously (Ctrl-C): every back end returns its best result promptly.
   const std::atomic<bool>* interrupt = nullptr;
 };

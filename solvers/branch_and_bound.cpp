@@ -25,7 +25,8 @@ std::vector<std::vector<ColumnIndex>> conflict_clique_cover(const Instance& inst
     const auto nb = neighbors(static_cast<std::size_t>(a.value()));
     return std::binary_search(nb.begin(), nb.end(), b);
   };
-  for (std::size_t j = 0; j < n; ++j) std::sort(adjacent.begin() + start[j], adjacent.begin() + start[j + 1]);
+  for (std::size_t j = 0; j < n; ++j)
+    std::sort(adjacent.begin() + start[j], adjacent.begin() + start[j + 1]);
   std::vector<std::vector<ColumnIndex>> cliques;
   std::vector<std::vector<char>> covered(n);
   for (std::size_t j = 0; j < n; ++j) covered[j].assign(neighbors(j).size(), 0);
@@ -37,7 +38,9 @@ std::vector<std::vector<ColumnIndex>> conflict_clique_cover(const Instance& inst
   for (const auto& pair : instance.conflicts) {
     const auto nb = neighbors(static_cast<std::size_t>(pair.first.value()));
     const auto it = std::lower_bound(nb.begin(), nb.end(), pair.second);
-    if (covered[static_cast<std::size_t>(pair.first.value())][static_cast<std::size_t>(it - nb.begin())]) continue;
+    if (covered[static_cast<std::size_t>(pair.first.value())]
+               [static_cast<std::size_t>(it - nb.begin())])
+      continue;
     std::vector<ColumnIndex> clique{pair.first, pair.second};
     // Grow with common neighbours, preferring those that cover the most uncovered pairs.
     std::vector<ColumnIndex> candidates;
@@ -51,7 +54,10 @@ std::vector<std::vector<ColumnIndex>> conflict_clique_cover(const Instance& inst
         for (ColumnIndex q : clique) {
           const auto nq = neighbors(static_cast<std::size_t>(q.value()));
           const auto at = std::lower_bound(nq.begin(), nq.end(), c);
-          gain += covered[static_cast<std::size_t>(q.value())][static_cast<std::size_t>(at - nq.begin())] ? 0 : 1;
+          gain += covered[static_cast<std::size_t>(q.value())]
+                         [static_cast<std::size_t>(at - nq.begin())]
+                      ? 0
+                      : 1;
         }
         if (gain > best_gain) {
           best_gain = gain;
@@ -101,8 +107,11 @@ struct Node {
 class Search {
  public:
   Search(const Instance& model, const SolverOptions& options)
-      : model_(model), options_(options), clock_(options.time_limit_seconds, options.interrupt),
-        n_(model.num_columns()), integral_costs_(model.has_integral_costs()) {}
+      : model_(model),
+        options_(options),
+        clock_(options.time_limit_seconds, options.interrupt),
+        n_(model.num_columns()),
+        integral_costs_(model.has_integral_costs()) {}
 
   Solution run();
 
@@ -116,14 +125,16 @@ class Search {
   bool fix(std::int32_t column, std::int8_t value);
   bool propagate();
   void undo_to(std::size_t mark);
-  bool is_free(std::int32_t j) const { return lo_[static_cast<std::size_t>(j)] == 0 && up_[static_cast<std::size_t>(j)] == 1; }
+  bool is_free(std::int32_t j) const {
+    return lo_[static_cast<std::size_t>(j)] == 0 && up_[static_cast<std::size_t>(j)] == 1;
+  }
   void offer_solution(const std::vector<ColumnIndex>& columns, const char* source);
   void round_lp_solution(std::span<const double> x);
   void improve_by_local_search_to(double bound);
   void dive_for_solution();
   bool reduced_cost_fixing(double bound);
-  std::int32_t choose_branching_column(std::span<const double> x, double bound, bool& fixed_something,
-                                       bool& node_pruned);
+  std::int32_t choose_branching_column(std::span<const double> x, double bound,
+                                       bool& fixed_something, bool& node_pruned);
   double strong_branch(std::int32_t column, std::int8_t value);
   void record_pseudocost(std::int32_t column, std::int8_t value, double fraction, double gain);
   double pseudocost_estimate(std::int32_t column, std::int8_t value, double fraction) const;
@@ -203,8 +214,10 @@ bool Search::fix(std::int32_t column, std::int8_t value) {
     if (value == 1) {
       ++ones_[r];
     } else if (ones_[r] + free_[r] <= model_.demand[i]) {
-      if (ones_[r] + free_[r] < model_.demand[i]) ok = false;
-      else if (free_[r] > 0) forced_rows_.push_back(i.value());
+      if (ones_[r] + free_[r] < model_.demand[i])
+        ok = false;
+      else if (free_[r] > 0)
+        forced_rows_.push_back(i.value());
     }
   }
   if (!ok) return false;
@@ -260,10 +273,13 @@ void Search::offer_solution(const std::vector<ColumnIndex>& columns, const char*
   for (ColumnIndex j : model_.fixed_columns)
     if (!chosen[static_cast<std::size_t>(j.value())]) return;
   for (const auto& p : model_.conflicts)
-    if (chosen[static_cast<std::size_t>(p.first.value())] && chosen[static_cast<std::size_t>(p.second.value())]) return;
+    if (chosen[static_cast<std::size_t>(p.first.value())] &&
+        chosen[static_cast<std::size_t>(p.second.value())])
+      return;
   for (RowIndex i : index_range<RowIndex>(model_.num_rows())) {
     std::int32_t c = 0;
-    for (ColumnIndex j : model_.matrix.columns_of(i)) c += chosen[static_cast<std::size_t>(j.value())];
+    for (ColumnIndex j : model_.matrix.columns_of(i))
+      c += chosen[static_cast<std::size_t>(j.value())];
     if (c < model_.demand[i]) return;
   }
   if (cost < incumbent_cost_ - 1e-12 * std::max(1.0, std::abs(cost))) {
@@ -284,7 +300,9 @@ void Search::round_lp_solution(std::span<const double> x) {
   for (std::int32_t j = 0; j < n_; ++j)
     if (x[static_cast<std::size_t>(j)] >= 0.5) order.push_back(j);
   std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return x[static_cast<std::size_t>(a)] != x[static_cast<std::size_t>(b)] ? x[static_cast<std::size_t>(a)] > x[static_cast<std::size_t>(b)] : a < b;
+    return x[static_cast<std::size_t>(a)] != x[static_cast<std::size_t>(b)]
+               ? x[static_cast<std::size_t>(a)] > x[static_cast<std::size_t>(b)]
+               : a < b;
   });
   for (std::int32_t j : order) {
     const ColumnIndex c(j);
@@ -334,7 +352,8 @@ void Search::dive_for_solution() {
     double best_value = -1;
     for (std::int32_t j = 0; j < n_; ++j) {
       const double v = x[static_cast<std::size_t>(j)];
-      if (is_free(j) && v > kIntegralityTolerance && v < 1 - kIntegralityTolerance && v > best_value) {
+      if (is_free(j) && v > kIntegralityTolerance && v < 1 - kIntegralityTolerance &&
+          v > best_value) {
         best_value = v;
         best = j;
       }
@@ -387,7 +406,8 @@ bool Search::reduced_cost_fixing(double bound) {
   return propagate();
 }
 
-void Search::record_pseudocost(std::int32_t column, std::int8_t value, double fraction, double gain) {
+void Search::record_pseudocost(std::int32_t column, std::int8_t value, double fraction,
+                               double gain) {
   const double unit = value == 1 ? 1.0 - fraction : fraction;
   if (unit < 1e-9) return;
   pc_sum_[value][static_cast<std::size_t>(column)] += std::max(0.0, gain) / unit;
@@ -425,8 +445,8 @@ double Search::strong_branch(std::int32_t column, std::int8_t value) {
   return bound;
 }
 
-std::int32_t Search::choose_branching_column(std::span<const double> x, double bound, bool& fixed_something,
-                                             bool& node_pruned) {
+std::int32_t Search::choose_branching_column(std::span<const double> x, double bound,
+                                             bool& fixed_something, bool& node_pruned) {
   fixed_something = false;
   node_pruned = false;
   struct Candidate {
@@ -441,7 +461,8 @@ std::int32_t Search::choose_branching_column(std::span<const double> x, double b
     const double f = x[static_cast<std::size_t>(j)];
     if (f <= kIntegralityTolerance || f >= 1 - kIntegralityTolerance) continue;
     const double down = pseudocost_estimate(j, 0, f), up = pseudocost_estimate(j, 1, f);
-    const bool reliable = std::min(pc_count_[0][static_cast<std::size_t>(j)], pc_count_[1][static_cast<std::size_t>(j)]) >= kReliability;
+    const bool reliable = std::min(pc_count_[0][static_cast<std::size_t>(j)],
+                                   pc_count_[1][static_cast<std::size_t>(j)]) >= kReliability;
     candidates.push_back({j, f, std::max(down, 1e-6) * std::max(up, 1e-6), reliable});
   }
   if (candidates.empty()) return -1;
@@ -454,7 +475,8 @@ std::int32_t Search::choose_branching_column(std::span<const double> x, double b
   const double limit = cutoff();
   for (const Candidate& c : candidates) {
     double score = c.score;
-    if (!c.reliable && strong < kStrongBranchingCandidates && since_improvement < kStrongBranchingLookahead) {
+    if (!c.reliable && strong < kStrongBranchingCandidates &&
+        since_improvement < kStrongBranchingLookahead) {
       ++strong;
       const double down = strong_branch(c.column, 0);
       const double up = strong_branch(c.column, 1);
@@ -627,7 +649,8 @@ Solution Search::run() {
     const std::size_t mark = trail_.size();
     const double f = x.empty() ? 0.5 : x[static_cast<std::size_t>(branch_column)];
     // Explore the child with the smaller estimated bound first (pushed last).
-    const bool up_first = pseudocost_estimate(branch_column, 1, f) <= pseudocost_estimate(branch_column, 0, f);
+    const bool up_first =
+        pseudocost_estimate(branch_column, 1, f) <= pseudocost_estimate(branch_column, 0, f);
     const Node down{branch_column, 0, mark, bound, f, node.depth + 1};
     const Node up{branch_column, 1, mark, bound, f, node.depth + 1};
     if (up_first) {
@@ -650,9 +673,9 @@ Solution Search::run() {
     s.status = closed ? SolveStatus::kOptimal : SolveStatus::kFeasible;
     if (closed) s.lower_bound = std::max(s.lower_bound, std::min(leaf_bound_, incumbent_cost_));
     if (!closed)
-      s.message = clock_.interrupted()                   ? "interrupted"
+      s.message = clock_.interrupted()              ? "interrupted"
                   : options_.stop_at_first_solution ? "stopped at the first solution"
-                                                     : "time limit reached";
+                                                    : "time limit reached";
   } else if (closed) {
     s.status = SolveStatus::kInfeasible;
     s.lower_bound = std::numeric_limits<double>::infinity();
@@ -660,7 +683,8 @@ Solution Search::run() {
   } else {
     s.status = SolveStatus::kUnknown;
     s.lower_bound = std::isfinite(global_bound) ? std::max(0.0, global_bound) : 0.0;
-    s.message = clock_.interrupted() ? "interrupted without a solution" : "time limit reached without a solution";
+    s.message = clock_.interrupted() ? "interrupted without a solution"
+                                     : "time limit reached without a solution";
   }
   s.set_statistic("nodes", static_cast<double>(nodes_));
   s.set_statistic("root_bound", root_bound_);
@@ -670,7 +694,8 @@ Solution Search::run() {
   s.set_statistic("time_first_incumbent", time_first_incumbent_);
   s.set_statistic("time_best_incumbent", time_best_incumbent_);
   s.set_statistic("time_to_proof", closed ? clock_.elapsed() : -1.0);
-  s.options = {{"time_limit", std::to_string(options_.time_limit_seconds)}, {"incumbent_source", incumbent_source_}};
+  s.options = {{"time_limit", std::to_string(options_.time_limit_seconds)},
+               {"incumbent_source", incumbent_source_}};
   s.seconds = clock_.elapsed();
   return s;
 }

@@ -31,8 +31,10 @@ ColumnMajorModel column_major(const Instance& in) {
   ColumnMajorModel out;
   std::vector<std::vector<int>> conflict_rows(static_cast<std::size_t>(in.num_columns()));
   for (std::size_t e = 0; e < in.conflicts.size(); ++e) {
-    conflict_rows[static_cast<std::size_t>(in.conflicts[e].first.value())].push_back(m + static_cast<int>(e));
-    conflict_rows[static_cast<std::size_t>(in.conflicts[e].second.value())].push_back(m + static_cast<int>(e));
+    conflict_rows[static_cast<std::size_t>(in.conflicts[e].first.value())].push_back(
+        m + static_cast<int>(e));
+    conflict_rows[static_cast<std::size_t>(in.conflicts[e].second.value())].push_back(
+        m + static_cast<int>(e));
   }
   for (ColumnIndex j : index_range<ColumnIndex>(in.num_columns())) {
     for (RowIndex i : in.matrix.rows_of(j)) out.index.push_back(i.value());
@@ -56,7 +58,9 @@ ColumnMajorModel column_major(const Instance& in) {
 
 }  // namespace
 
-std::string cbc_version() { return Cbc_getVersion(); }
+std::string cbc_version() {
+  return Cbc_getVersion();
+}
 
 namespace {
 
@@ -65,9 +69,9 @@ Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
   const ColumnMajorModel cm = column_major(in);
   std::unique_ptr<Cbc_Model, DeleteModel> model(Cbc_newModel());
   Cbc_Model* cbc = model.get();
-  Cbc_loadProblem(cbc, in.num_columns(), static_cast<int>(cm.row_lower.size()), cm.start.data(), cm.index.data(),
-                  cm.value.data(), cm.column_lower.data(), cm.column_upper.data(), cm.objective.data(),
-                  cm.row_lower.data(), cm.row_upper.data());
+  Cbc_loadProblem(cbc, in.num_columns(), static_cast<int>(cm.row_lower.size()), cm.start.data(),
+                  cm.index.data(), cm.value.data(), cm.column_lower.data(), cm.column_upper.data(),
+                  cm.objective.data(), cm.row_lower.data(), cm.row_upper.data());
   for (int j = 0; j < in.num_columns(); ++j) Cbc_setInteger(cbc, j);
   Cbc_setLogLevel(cbc, options.verbosity >= 2 ? 1 : 0);
   if (std::isfinite(options.time_limit_seconds)) {
@@ -75,7 +79,8 @@ Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
     Cbc_setMaximumSeconds(cbc, options.time_limit_seconds);
   }
   if (options.stop_at_first_solution) Cbc_setMaximumSolutions(cbc, 1);
-  if (options.threads > 1) Cbc_setParameter(cbc, "threads", std::to_string(options.threads).c_str());
+  if (options.threads > 1)
+    Cbc_setParameter(cbc, "threads", std::to_string(options.threads).c_str());
   Cbc_setParameter(cbc, "randomCbcSeed", std::to_string(options.seed % 2147483647 + 1).c_str());
   if (options.initial_solution) {
     std::vector<int> idx;
@@ -115,11 +120,13 @@ Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
     s.message = "CBC proved infeasibility";
   } else {
     s.status = SolveStatus::kUnknown;
-    s.message = Cbc_isSecondsLimitReached(cbc) ? "time limit reached without a solution" : "no solution found";
+    s.message = Cbc_isSecondsLimitReached(cbc) ? "time limit reached without a solution"
+                                               : "no solution found";
     const double bound = Cbc_getBestPossibleObjValue(cbc);
     if (std::isfinite(bound)) s.lower_bound = std::max(0.0, bound);
   }
-  if (Cbc_isSecondsLimitReached(cbc) && s.status == SolveStatus::kFeasible) s.message = "time limit reached";
+  if (Cbc_isSecondsLimitReached(cbc) && s.status == SolveStatus::kFeasible)
+    s.message = "time limit reached";
   s.set_statistic("nodes", Cbc_getNodeCount(cbc));
   s.set_statistic("lp_iterations", Cbc_getIterationCount(cbc));
   s.seconds = clock.elapsed();

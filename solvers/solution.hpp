@@ -26,10 +26,12 @@ enum class SolveStatus {
 
 std::string status_name(SolveStatus status);  // "optimal", "feasible", "infeasible", "unknown"
 bool status_from_name(const std::string& name, SolveStatus& status);
-inline bool has_solution(SolveStatus s) { return s == SolveStatus::kOptimal || s == SolveStatus::kFeasible; }
+inline bool has_solution(SolveStatus s) {
+  return s == SolveStatus::kOptimal || s == SolveStatus::kFeasible;
+}
 
 struct Solution {
-  std::vector<ColumnIndex> columns;  // selected columns, sorted ascending
+  std::vector<ColumnIndex> columns;                            // selected columns, sorted ascending
   double objective = std::numeric_limits<double>::infinity();  // +inf without a solution
   SolveStatus status = SolveStatus::kUnknown;
   double lower_bound = 0.0;  // proved lower bound on the optimum (costs are >= 0)

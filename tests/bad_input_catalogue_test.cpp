@@ -118,7 +118,9 @@ TEST_P(BadInputCatalogue, OneLineExitCodeAndNoOutput) {
   const auto r = testing::run_osvp(expand(c.args, dir));
   EXPECT_EQ(r.exit_code, c.exit_code) << r.out << r.err;
   EXPECT_EQ(r.err, expand(c.message, dir) + "\n");
-  if (*c.output != '\0') EXPECT_FALSE(std::filesystem::exists(expand(c.output, dir)));
+  if (*c.output != '\0') {
+    EXPECT_FALSE(std::filesystem::exists(expand(c.output, dir)));
+  }
   expect_no_temporaries(dir.path());
 }
 

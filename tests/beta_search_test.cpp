@@ -7,8 +7,8 @@
 
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
-#include "instances/base/error.hpp"
 #include "formulations/distance_constraints.hpp"
+#include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
@@ -34,12 +34,14 @@ Instance cap_instance(std::uint64_t seed, int elements) {
     u.normalize();
     std::vector<ColumnIndex> row;
     for (std::size_t j = 0; j < views.size(); ++j)
-      if (u.dot(views[j].normalized()) > std::cos(50.0 * M_PI / 180)) row.emplace_back(static_cast<std::int32_t>(j));
+      if (u.dot(views[j].normalized()) > std::cos(50.0 * M_PI / 180))
+        row.emplace_back(static_cast<std::int32_t>(j));
     if (row.size() < 4) continue;
     rows.push_back(row);
     centres.push_back(u);
   }
-  Instance instance = make_unicost_instance("caps", CoverageMatrix::from_rows(static_cast<std::int32_t>(views.size()), rows));
+  Instance instance = make_unicost_instance(
+      "caps", CoverageMatrix::from_rows(static_cast<std::int32_t>(views.size()), rows));
   instance.view_positions = views;
   instance.element_positions = centres;
   normalize_and_validate(instance);
@@ -59,8 +61,10 @@ TEST(BetaSearch, GridSearchIsMonotoneAndAgreesWithCbc) {
   BranchAndBoundBackend exact;
   CbcBackend cbc;
   for (int a : {1, 2, 3}) {
-    const BetaSearchResult own = search_beta(raw, alpha(a), exact, {}, {.mode = BetaSearchMode::kPaperGrid});
-    const BetaSearchResult ref = search_beta(raw, alpha(a), cbc, {}, {.mode = BetaSearchMode::kPaperGrid});
+    const BetaSearchResult own =
+        search_beta(raw, alpha(a), exact, {}, {.mode = BetaSearchMode::kPaperGrid});
+    const BetaSearchResult ref =
+        search_beta(raw, alpha(a), cbc, {}, {.mode = BetaSearchMode::kPaperGrid});
     ASSERT_TRUE(own.found) << "alpha " << a;
     EXPECT_TRUE(own.decided);
     EXPECT_FALSE(own.heuristic);
@@ -69,13 +73,18 @@ TEST(BetaSearch, GridSearchIsMonotoneAndAgreesWithCbc) {
     ASSERT_EQ(own.probes.size(), ref.probes.size());
     for (std::size_t k = 0; k < own.probes.size(); ++k) {
       EXPECT_EQ(own.probes[k].beta, ref.probes[k].beta);
-      EXPECT_EQ(own.probes[k].status, ref.probes[k].status) << "alpha " << a << " beta " << own.probes[k].beta;
-      if (has_solution(own.probes[k].status)) EXPECT_EQ(own.probes[k].objective, ref.probes[k].objective);
+      EXPECT_EQ(own.probes[k].status, ref.probes[k].status)
+          << "alpha " << a << " beta " << own.probes[k].beta;
+      if (has_solution(own.probes[k].status)) {
+        EXPECT_EQ(own.probes[k].objective, ref.probes[k].objective);
+      }
     }
     // Every probe at or below the result is feasible, every one above infeasible.
     for (const auto& p : own.probes) {
-      if (p.beta <= own.beta) EXPECT_TRUE(has_solution(p.status)) << p.beta;
-      else EXPECT_EQ(p.status, SolveStatus::kInfeasible) << p.beta;
+      if (p.beta <= own.beta) {
+        EXPECT_TRUE(has_solution(p.status)) << p.beta;
+      } else
+        EXPECT_EQ(p.status, SolveStatus::kInfeasible) << p.beta;
     }
     EXPECT_GT(own.next_candidate, own.beta);
     EXPECT_NEAR(own.next_candidate - own.beta, own.beta == 0 ? 1.0 : 0.1, 1e-9);
@@ -85,15 +94,18 @@ TEST(BetaSearch, GridSearchIsMonotoneAndAgreesWithCbc) {
 TEST(BetaSearch, ExactModeFindsTheLargestConflictSet) {
   const Instance raw = cap_instance(11, 100);
   BranchAndBoundBackend exact;
-  const BetaSearchResult grid = search_beta(raw, alpha(2), exact, {}, {.mode = BetaSearchMode::kPaperGrid});
-  const BetaSearchResult best = search_beta(raw, alpha(2), exact, {}, {.mode = BetaSearchMode::kExactBreakpoints});
+  const BetaSearchResult grid =
+      search_beta(raw, alpha(2), exact, {}, {.mode = BetaSearchMode::kPaperGrid});
+  const BetaSearchResult best =
+      search_beta(raw, alpha(2), exact, {}, {.mode = BetaSearchMode::kExactBreakpoints});
   ASSERT_TRUE(grid.found && best.found);
   // The exact result's conflict set contains the grid result's, and the next breakpoint is
   // infeasible: nothing between the two can be feasible.
   EXPECT_GE(best.model.model.conflicts.size(), grid.model.model.conflicts.size());
   EXPECT_GT(best.next_candidate, grid.beta);
   const auto breakpoints = beta_breakpoints(raw.view_positions);
-  EXPECT_TRUE(std::binary_search(breakpoints.begin(), breakpoints.end(), best.beta) || best.beta == 0);
+  EXPECT_TRUE(std::binary_search(breakpoints.begin(), breakpoints.end(), best.beta) ||
+              best.beta == 0);
   FormulationOptions above = alpha(2);
   above.beta = best.next_candidate;
   EXPECT_EQ(solve_checked(exact, formulate(raw, above).model, {}).status, SolveStatus::kInfeasible);
@@ -103,11 +115,12 @@ TEST(BetaSearch, HeuristicBackEndIsLabelled) {
   const Instance raw = cap_instance(3, 80);
   GreedyBackend greedy;
   // Without presolve (which can prove infeasibility itself) greedy decides nothing.
-  const BetaSearchResult r =
-      search_beta(raw, alpha(1), greedy, {}, {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
+  const BetaSearchResult r = search_beta(raw, alpha(1), greedy, {},
+                                         {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
   EXPECT_TRUE(r.heuristic);
   EXPECT_NE(r.note.find("heuristic search"), std::string::npos) << r.note;
-  for (const auto& p : r.probes) EXPECT_NE(p.status, SolveStatus::kInfeasible) << "greedy proves nothing";
+  for (const auto& p : r.probes)
+    EXPECT_NE(p.status, SolveStatus::kInfeasible) << "greedy proves nothing";
 }
 
 // An exact back end that "times out" (unknown, no solution) on models with many conflicts.
@@ -133,18 +146,21 @@ class TimingOutBackend final : public Backend {
 TEST(BetaSearch, TimedOutProbeIsUnknownNotInfeasible) {
   const Instance raw = cap_instance(5, 150);
   BranchAndBoundBackend exact;
-  const BetaSearchResult truth = search_beta(raw, alpha(1), exact, {}, {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
+  const BetaSearchResult truth = search_beta(
+      raw, alpha(1), exact, {}, {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
   ASSERT_TRUE(truth.found && truth.beta > 1.0);
   // Every model with more conflicts than the one at beta 1.0 "times out".
   FormulationOptions at_one = alpha(1);
   at_one.beta = 1.0;
   TimingOutBackend flaky(formulate(raw, at_one).model.conflicts.size());
-  const BetaSearchResult r = search_beta(raw, alpha(1), flaky, {}, {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
+  const BetaSearchResult r = search_beta(raw, alpha(1), flaky, {},
+                                         {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
   EXPECT_FALSE(r.decided);
   EXPECT_TRUE(r.found);
   EXPECT_LE(r.beta, 1.0);
   EXPECT_NE(r.note.find("may not be the largest"), std::string::npos) << r.note;
-  for (const auto& p : r.probes) EXPECT_NE(p.status, SolveStatus::kInfeasible) << "nothing was proved infeasible";
+  for (const auto& p : r.probes)
+    EXPECT_NE(p.status, SolveStatus::kInfeasible) << "nothing was proved infeasible";
 }
 
 TEST(BetaSearch, NeedsViewGeometry) {

@@ -8,7 +8,9 @@
 namespace osvp {
 namespace {
 
-Instance small() { return read_instance(testing::source_path("tests/data/small-multicover.osvp")); }
+Instance small() {
+  return read_instance(testing::source_path("tests/data/small-multicover.osvp"));
+}
 
 std::vector<ColumnIndex> cols(std::initializer_list<int> v) {
   std::vector<ColumnIndex> out;
@@ -16,7 +18,8 @@ std::vector<ColumnIndex> cols(std::initializer_list<int> v) {
   return out;
 }
 
-Solution solution_of(std::vector<ColumnIndex> c, double objective, SolveStatus status, double bound) {
+Solution solution_of(std::vector<ColumnIndex> c, double objective, SolveStatus status,
+                     double bound) {
   Solution s;
   s.backend = "test";
   s.columns = std::move(c);
@@ -53,12 +56,14 @@ TEST(Checker, NamesTheMissingFixedColumn) {
 }
 
 TEST(Checker, RejectsOutOfRangeAndRepeatedColumns) {
-  EXPECT_EQ(check_selection(small(), cols({0, 2, 3, 9})).problem, "column 9 is out of range [0, 6)");
+  EXPECT_EQ(check_selection(small(), cols({0, 2, 3, 9})).problem,
+            "column 9 is out of range [0, 6)");
   EXPECT_EQ(check_selection(small(), cols({0, 2, 2, 3, 5})).problem, "column 2 is selected twice");
 }
 
 TEST(Checker, RejectsAWrongObjective) {
-  const Verdict v = check_solution(small(), solution_of(cols({0, 2, 3, 5}), 6, SolveStatus::kFeasible, 0));
+  const Verdict v =
+      check_solution(small(), solution_of(cols({0, 2, 3, 5}), 6, SolveStatus::kFeasible, 0));
   ASSERT_FALSE(v.ok);
   EXPECT_NE(v.problem.find("reports objective 6"), std::string::npos) << v.problem;
 }
@@ -77,13 +82,15 @@ TEST(Checker, RejectsAnUnprovedOptimalityClaim) {
 }
 
 TEST(Checker, RejectsABoundAboveTheObjective) {
-  const Verdict v = check_solution(small(), solution_of(cols({0, 2, 3, 5}), 7, SolveStatus::kFeasible, 8));
+  const Verdict v =
+      check_solution(small(), solution_of(cols({0, 2, 3, 5}), 7, SolveStatus::kFeasible, 8));
   ASSERT_FALSE(v.ok);
   EXPECT_NE(v.problem.find("above the objective"), std::string::npos) << v.problem;
 }
 
 TEST(Checker, RejectsASelectionWithInfeasibleOrUnknown) {
-  EXPECT_FALSE(check_solution(small(), solution_of(cols({0, 2, 3, 5}), 7, SolveStatus::kInfeasible, 0)).ok);
+  EXPECT_FALSE(
+      check_solution(small(), solution_of(cols({0, 2, 3, 5}), 7, SolveStatus::kInfeasible, 0)).ok);
   EXPECT_FALSE(check_solution(small(), solution_of(cols({0}), 1, SolveStatus::kUnknown, 0)).ok);
   EXPECT_TRUE(check_solution(small(), solution_of({}, 0, SolveStatus::kUnknown, 0)).ok);
 }
@@ -94,7 +101,8 @@ TEST(Checker, OptimalityProofWithFractionalCosts) {
   EXPECT_TRUE(bound_proves_optimality(in, 6.5, 6.5));
   EXPECT_FALSE(bound_proves_optimality(in, 6.2, 6.5));
   EXPECT_TRUE(bound_proves_optimality(small(), 6.001, 7.0));
-  EXPECT_FALSE(bound_proves_optimality(small(), 6.0000001, 7.0)) << "within LP noise of 6: proves only 6";
+  EXPECT_FALSE(bound_proves_optimality(small(), 6.0000001, 7.0))
+      << "within LP noise of 6: proves only 6";
   EXPECT_FALSE(bound_proves_optimality(small(), 5.99, 7.0));
 }
 

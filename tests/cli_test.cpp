@@ -11,15 +11,19 @@ namespace {
 using testing::run_osvp;
 using testing::TempDir;
 
-int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 TEST(Cli, SolveWritesAVerifiableSolution) {
   TempDir dir;
   const std::string sol = dir.file("s.json");
-  const auto r = run_osvp("solve '" + testing::shared_path("benchmarks/orlib/scp41.txt") + "' --solver greedy --out '" + sol + "'");
+  const auto r = run_osvp("solve '" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+                          "' --solver greedy --out '" + sol + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("status     feasible"), std::string::npos) << r.out;
-  const auto v = run_osvp("verify '" + testing::shared_path("benchmarks/orlib/scp41.txt") + "' '" + sol + "'");
+  const auto v =
+      run_osvp("verify '" + testing::shared_path("benchmarks/orlib/scp41.txt") + "' '" + sol + "'");
   EXPECT_EQ(v.exit_code, 0) << v.err;
   EXPECT_EQ(v.out.rfind("ok: feasible", 0), 0u) << v.out;
 }
@@ -43,12 +47,14 @@ TEST(Cli, VerifyRejectsATamperedSolution) {
 
 struct CliCase {
   const char* name;
-  const char* args;          // {D} is replaced by a temp dir with a few files
+  const char* args;  // {D} is replaced by a temp dir with a few files
   int exit_code;
   const char* message_part;  // in the single stderr line
 };
 
-void PrintTo(const CliCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const CliCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class CliErrorTest : public ::testing::TestWithParam<CliCase> {};
 
@@ -56,9 +62,12 @@ TEST_P(CliErrorTest, OneLineAndExitCode) {
   const CliCase& c = GetParam();
   TempDir dir;
   testing::write_text(dir.file("bad.txt"), "2 3\n1 1 1\n2 1 2\n1 7\n");
-  testing::write_text(dir.file("bad.json"), "{\"format\": \"osvp-solution\",\n \"status\": \"optimal\",\n \"columns\": [1,\n");
+  testing::write_text(
+      dir.file("bad.json"),
+      "{\"format\": \"osvp-solution\",\n \"status\": \"optimal\",\n \"columns\": [1,\n");
   std::string args = c.args;
-  for (auto p = args.find("{D}"); p != std::string::npos; p = args.find("{D}")) args.replace(p, 3, dir.path());
+  for (auto p = args.find("{D}"); p != std::string::npos; p = args.find("{D}"))
+    args.replace(p, 3, dir.path());
   for (auto p = args.find("{S}"); p != std::string::npos; p = args.find("{S}"))
     args.replace(p, 3, testing::shared_path("benchmarks"));
   const auto r = run_osvp(args);
@@ -74,15 +83,23 @@ TEST_P(CliErrorTest, OneLineAndExitCode) {
 INSTANTIATE_TEST_SUITE_P(
     Commands, CliErrorTest,
     ::testing::Values(
-        CliCase{"missing_file", "solve {D}/nope.txt --out {D}/out.json", 1, "nope.txt: no such file"},
-        CliCase{"bad_index", "solve {D}/bad.txt --out {D}/out.json", 1, "bad.txt:4: column index 7 is out of range [1, 3]"},
-        CliCase{"unknown_solver", "solve {S}/orlib/scp41.txt --solver magic --out {D}/out.json", 1, "unknown solver 'magic'"},
-        CliCase{"bad_time_limit", "solve {S}/orlib/scp41.txt --time-limit -1 --out {D}/out.json", 1, "--time-limit must be positive"},
+        CliCase{"missing_file", "solve {D}/nope.txt --out {D}/out.json", 1,
+                "nope.txt: no such file"},
+        CliCase{"bad_index", "solve {D}/bad.txt --out {D}/out.json", 1,
+                "bad.txt:4: column index 7 is out of range [1, 3]"},
+        CliCase{"unknown_solver", "solve {S}/orlib/scp41.txt --solver magic --out {D}/out.json", 1,
+                "unknown solver 'magic'"},
+        CliCase{"bad_time_limit", "solve {S}/orlib/scp41.txt --time-limit -1 --out {D}/out.json", 1,
+                "--time-limit must be positive"},
         CliCase{"unknown_flag", "solve {S}/orlib/scp41.txt --frobnicate", 2, "frobnicate"},
-        CliCase{"unwritable_output", "solve {S}/orlib/scp41.txt --out {D}/no/such/dir/out.json", 1, "cannot write"},
-        CliCase{"convert_unknown_extension", "convert {S}/orlib/scp41.txt {D}/out.docx", 1, "cannot tell the output format"},
-        CliCase{"verify_bad_json", "verify {S}/orlib/scp41.txt {D}/bad.json", 1, "bad.json:3: invalid JSON"},
-        CliCase{"verify_missing_solution", "verify {S}/orlib/scp41.txt {D}/none.json", 1, "none.json: cannot open"},
+        CliCase{"unwritable_output", "solve {S}/orlib/scp41.txt --out {D}/no/such/dir/out.json", 1,
+                "cannot write"},
+        CliCase{"convert_unknown_extension", "convert {S}/orlib/scp41.txt {D}/out.docx", 1,
+                "cannot tell the output format"},
+        CliCase{"verify_bad_json", "verify {S}/orlib/scp41.txt {D}/bad.json", 1,
+                "bad.json:3: invalid JSON"},
+        CliCase{"verify_missing_solution", "verify {S}/orlib/scp41.txt {D}/none.json", 1,
+                "none.json: cannot open"},
         CliCase{"no_subcommand", "", 2, "subcommand"}),
     [](const ::testing::TestParamInfo<CliCase>& info) { return std::string(info.param.name); });
 
@@ -98,7 +115,8 @@ TEST(Cli, ConvertWritesEveryFormat) {
   TempDir dir;
   for (const char* ext : {"osvp", "txt", "mps", "lp", "mtx"}) {
     const std::string out = dir.file(std::string("x.") + ext);
-    const auto r = run_osvp("convert '" + testing::shared_path("benchmarks/orlib/scp41.txt") + "' '" + out + "'");
+    const auto r = run_osvp("convert '" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+                            "' '" + out + "'");
     EXPECT_EQ(r.exit_code, 0) << ext << r.err;
     EXPECT_TRUE(std::filesystem::file_size(out) > 1000) << ext;
   }

@@ -11,16 +11,19 @@ namespace {
 
 TEST(CoverState, MatchesRecomputationAfterRandomFlipsAndWeightChanges) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    const Instance in = testing::random_instance(seed, {.rows = 25, .columns = 14, .density = 0.3, .max_demand = 3, .conflicts = 10});
+    const Instance in = testing::random_instance(
+        seed, {.rows = 25, .columns = 14, .density = 0.3, .max_demand = 3, .conflicts = 10});
     CoverState state(in);
     state.check_consistency();
     Random rng(seed * 7919);
     for (int move = 0; move < 300; ++move) {
       const auto kind = rng.below(10);
       if (kind < 8) {
-        state.flip(ColumnIndex(static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(in.num_columns())))));
+        state.flip(ColumnIndex(
+            static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(in.num_columns())))));
       } else {
-        state.add_weight(RowIndex(static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(in.num_rows())))),
+        state.add_weight(RowIndex(static_cast<std::int32_t>(
+                             rng.below(static_cast<std::uint64_t>(in.num_rows())))),
                          static_cast<std::int64_t>(1 + rng.below(4)));
       }
       ASSERT_NO_THROW(state.check_consistency()) << "seed " << seed << " move " << move;
@@ -38,7 +41,8 @@ TEST(CoverState, GainLossAndFeasibilityOnTheSmallInstance) {
   for (int j : {0, 2, 3, 5}) state.select(ColumnIndex(j));
   EXPECT_TRUE(state.is_feasible());
   EXPECT_EQ(state.cost(), 7.0);
-  EXPECT_EQ(state.loss(ColumnIndex(0)), 3);  // of its rows 0, 1, 3, 6, 7 only 0, 1, 6 are covered exactly twice
+  EXPECT_EQ(state.loss(ColumnIndex(0)),
+            3);  // of its rows 0, 1, 3, 6, 7 only 0, 1, 6 are covered exactly twice
   state.select(ColumnIndex(1));
   EXPECT_EQ(state.violated_conflicts(), 1);
   EXPECT_FALSE(state.is_feasible());

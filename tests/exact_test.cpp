@@ -27,7 +27,8 @@ TEST(Exact, MatchesBruteForceOnRandomMultiCoverWithConflicts) {
   int infeasible = 0;
   for (std::uint64_t seed = 1; seed <= 120; ++seed) {
     const Instance in = testing::random_instance(
-        seed, {.rows = 18, .columns = 14, .density = 0.35, .max_demand = 3, .conflicts = 6, .fixed = 1});
+        seed,
+        {.rows = 18, .columns = 14, .density = 0.35, .max_demand = 3, .conflicts = 6, .fixed = 1});
     infeasible += !testing::brute_force_optimum(in).has_value();
     expect_matches_brute_force(exact, in, "seed " + std::to_string(seed));
   }
@@ -38,7 +39,8 @@ TEST(Exact, CbcMatchesBruteForce) {
   CbcBackend cbc;
   for (std::uint64_t seed = 1; seed <= 25; ++seed) {
     const Instance in = testing::random_instance(
-        seed, {.rows = 18, .columns = 14, .density = 0.35, .max_demand = 3, .conflicts = 6, .fixed = 1});
+        seed,
+        {.rows = 18, .columns = 14, .density = 0.35, .max_demand = 3, .conflicts = 6, .fixed = 1});
     expect_matches_brute_force(cbc, in, "seed " + std::to_string(seed));
   }
 }
@@ -48,15 +50,27 @@ TEST(Exact, AgreesWithCbcOnLargerRandomInstances) {
   CbcBackend cbc;
   int optimal = 0, infeasible = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    // Odd seeds: loose (mostly feasible); even seeds: demand 3 and many conflicts (often infeasible).
-    const testing::RandomInstanceSpec spec =
-        seed % 2 ? testing::RandomInstanceSpec{.rows = 80, .columns = 40, .density = 0.25, .max_demand = 2, .conflicts = 12, .fixed = 1}
-                 : testing::RandomInstanceSpec{.rows = 80, .columns = 40, .density = 0.25, .max_demand = 4, .conflicts = 60, .fixed = 1};
+    // Odd seeds: loose (mostly feasible); even seeds: demand 3 and many conflicts (often
+    // infeasible).
+    const testing::RandomInstanceSpec spec = seed % 2 ? testing::RandomInstanceSpec{.rows = 80,
+                                                                                    .columns = 40,
+                                                                                    .density = 0.25,
+                                                                                    .max_demand = 2,
+                                                                                    .conflicts = 12,
+                                                                                    .fixed = 1}
+                                                      : testing::RandomInstanceSpec{.rows = 80,
+                                                                                    .columns = 40,
+                                                                                    .density = 0.25,
+                                                                                    .max_demand = 4,
+                                                                                    .conflicts = 60,
+                                                                                    .fixed = 1};
     const Instance in = testing::random_instance(1000 + seed, spec);
     const Solution a = solve_checked(exact, in, {});
     const Solution b = solve_checked(cbc, in, {});
     ASSERT_EQ(a.status, b.status) << "seed " << seed;
-    if (a.status == SolveStatus::kOptimal) EXPECT_DOUBLE_EQ(a.objective, b.objective) << "seed " << seed;
+    if (a.status == SolveStatus::kOptimal) {
+      EXPECT_DOUBLE_EQ(a.objective, b.objective) << "seed " << seed;
+    }
     optimal += a.status == SolveStatus::kOptimal;
     infeasible += a.status == SolveStatus::kInfeasible;
   }
@@ -67,8 +81,8 @@ TEST(Exact, AgreesWithCbcOnLargerRandomInstances) {
 TEST(Exact, ProvesTheKnownOptimaOfQuickBenchmarks) {
   BranchAndBoundBackend exact;
   for (const auto& k : testing::known_optima()) {
-    const bool quick = k.name.rfind("scp4", 0) == 0 || k.name.rfind("scpe", 0) == 0 || k.name == "stn9" ||
-                       k.name == "stn15" || k.name == "stn27";
+    const bool quick = k.name.rfind("scp4", 0) == 0 || k.name.rfind("scpe", 0) == 0 ||
+                       k.name == "stn9" || k.name == "stn15" || k.name == "stn27";
     if (!quick) continue;
     const Instance in = read_instance(testing::shared_path("benchmarks/" + k.file));
     SolverOptions options;
@@ -81,7 +95,8 @@ TEST(Exact, ProvesTheKnownOptimaOfQuickBenchmarks) {
 
 TEST(Exact, BundledMultiCoverInstance) {
   BranchAndBoundBackend exact;
-  const Solution s = solve_checked(exact, read_instance(testing::source_path("tests/data/small-multicover.osvp")), {});
+  const Solution s = solve_checked(
+      exact, read_instance(testing::source_path("tests/data/small-multicover.osvp")), {});
   EXPECT_EQ(s.status, SolveStatus::kOptimal);
   EXPECT_EQ(s.objective, 7.0);
 }
@@ -102,18 +117,22 @@ TEST(Exact, TimeLimitReturnsIncumbentBoundAndGap) {
 
 TEST(Exact, CliqueCoverCoversEveryConflict) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Instance in = testing::random_instance(seed, {.rows = 10, .columns = 20, .density = 0.3, .max_demand = 1, .conflicts = 60, .fixed = 0});
+    const Instance in = testing::random_instance(
+        seed,
+        {.rows = 10, .columns = 20, .density = 0.3, .max_demand = 1, .conflicts = 60, .fixed = 0});
     const auto cliques = conflict_clique_cover(in);
     for (const auto& p : in.conflicts) {
       bool covered = false;
       for (const auto& q : cliques)
-        covered |= std::binary_search(q.begin(), q.end(), p.first) && std::binary_search(q.begin(), q.end(), p.second);
+        covered |= std::binary_search(q.begin(), q.end(), p.first) &&
+                   std::binary_search(q.begin(), q.end(), p.second);
       EXPECT_TRUE(covered) << "seed " << seed;
     }
     for (const auto& q : cliques)  // and each clique is one
       for (std::size_t a = 0; a < q.size(); ++a)
         for (std::size_t b = a + 1; b < q.size(); ++b)
-          EXPECT_TRUE(std::binary_search(in.conflicts.begin(), in.conflicts.end(), ConflictPair{q[a], q[b]}));
+          EXPECT_TRUE(std::binary_search(in.conflicts.begin(), in.conflicts.end(),
+                                         ConflictPair{q[a], q[b]}));
   }
 }
 

@@ -19,14 +19,16 @@ std::optional<double> cbc_objective(const std::string& file) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("errors on input"), std::string::npos) << r.out;
   std::smatch m;
-  if (std::regex_search(r.out, m, std::regex("Objective value:\\s+([-0-9.eE+]+)"))) return std::stod(m[1]);
+  if (std::regex_search(r.out, m, std::regex("Objective value:\\s+([-0-9.eE+]+)")))
+    return std::stod(m[1]);
   EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;
   return std::nullopt;
 }
 
 std::optional<double> glpsol_objective(const std::string& file, bool mps, const TempDir& dir) {
   const std::string report = dir.file("glpsol.txt");
-  const auto r = testing::run_command(std::string("glpsol ") + (mps ? "--freemps '" : "--lp '") + file + "' -o '" + report + "'");
+  const auto r = testing::run_command(std::string("glpsol ") + (mps ? "--freemps '" : "--lp '") +
+                                      file + "' -o '" + report + "'");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::string text = testing::read_text(report);
   std::smatch m;
@@ -47,7 +49,9 @@ void expect_solvers_agree(const Instance& in, std::optional<double> expected) {
   const auto d = glpsol_objective(dir.file("m.mps"), true, dir);
   for (const auto& got : {a, b, c, d}) {
     ASSERT_EQ(got.has_value(), expected.has_value()) << in.name;
-    if (expected) EXPECT_NEAR(*got, *expected, 1e-6) << in.name;
+    if (expected) {
+      EXPECT_NEAR(*got, *expected, 1e-6) << in.name;
+    }
   }
 }
 
@@ -60,7 +64,8 @@ TEST(ExternalSolvers, AgreeWithBruteForceOnRandomMultiCoverWithConflicts) {
   int infeasible = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Instance in = testing::random_instance(
-        seed, {.rows = 14, .columns = 12, .density = 0.4, .max_demand = 3, .conflicts = 5, .fixed = 1});
+        seed,
+        {.rows = 14, .columns = 12, .density = 0.4, .max_demand = 3, .conflicts = 5, .fixed = 1});
     const auto opt = testing::brute_force_optimum(in);
     infeasible += !opt.has_value();
     expect_solvers_agree(in, opt);

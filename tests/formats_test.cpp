@@ -22,12 +22,14 @@ void expect_same_instance(const Instance& a, const Instance& b, bool with_extras
   EXPECT_EQ(a.conflicts, b.conflicts);
   EXPECT_EQ(a.provenance, b.provenance);
   ASSERT_EQ(a.view_positions.size(), b.view_positions.size());
-  for (std::size_t k = 0; k < a.view_positions.size(); ++k) EXPECT_EQ(a.view_positions[k], b.view_positions[k]);
+  for (std::size_t k = 0; k < a.view_positions.size(); ++k)
+    EXPECT_EQ(a.view_positions[k], b.view_positions[k]);
   ASSERT_EQ(a.view_orientations.size(), b.view_orientations.size());
   for (std::size_t k = 0; k < a.view_orientations.size(); ++k)
     EXPECT_EQ(a.view_orientations[k].coeffs(), b.view_orientations[k].coeffs());
   ASSERT_EQ(a.element_positions.size(), b.element_positions.size());
-  for (std::size_t k = 0; k < a.element_positions.size(); ++k) EXPECT_EQ(a.element_positions[k], b.element_positions[k]);
+  for (std::size_t k = 0; k < a.element_positions.size(); ++k)
+    EXPECT_EQ(a.element_positions[k], b.element_positions[k]);
 }
 
 TEST(NativeFormat, ReadsTheBundledMultiCoverInstance) {
@@ -133,17 +135,22 @@ TEST(MatrixMarket, RoundTripThroughCholmod) {
   const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
   write_instance(in, dir.file("a.mtx"));
   const std::string text = testing::read_text(dir.file("a.mtx"));
-  EXPECT_EQ(text.rfind("%%MatrixMarket matrix coordinate pattern general", 0), 0u) << text.substr(0, 80);
+  EXPECT_EQ(text.rfind("%%MatrixMarket matrix coordinate pattern general", 0), 0u)
+      << text.substr(0, 80);
   const Instance back = read_instance(dir.file("a.mtx"));
   EXPECT_EQ(back.matrix, in.matrix);
   EXPECT_TRUE(back.is_unicost());
 }
 
 TEST(FormatDetection, ByContentAndName) {
-  EXPECT_EQ(detect_input_format(testing::source_path("tests/data/small-multicover.osvp")), InstanceFormat::kNative);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/steiner/data.27")), InstanceFormat::kSteiner);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/rail507.txt")), InstanceFormat::kOrlibRail);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/scpe1.txt")), InstanceFormat::kOrlibRows);
+  EXPECT_EQ(detect_input_format(testing::source_path("tests/data/small-multicover.osvp")),
+            InstanceFormat::kNative);
+  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/steiner/data.27")),
+            InstanceFormat::kSteiner);
+  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/rail507.txt")),
+            InstanceFormat::kOrlibRail);
+  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/scpe1.txt")),
+            InstanceFormat::kOrlibRows);
   EXPECT_EQ(detect_output_format("a/b.lp"), InstanceFormat::kLp);
   EXPECT_THROW(detect_output_format("a/b.docx"), InputError);
 }
@@ -152,11 +159,13 @@ struct BadInput {
   const char* name;
   const char* file_name;
   const char* content;
-  std::int64_t line;          // expected line in the message (0: none)
-  const char* message_part;   // expected substring
+  std::int64_t line;         // expected line in the message (0: none)
+  const char* message_part;  // expected substring
 };
 
-void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadInput& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 

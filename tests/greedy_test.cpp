@@ -60,13 +60,15 @@ TEST(Greedy, ReportsNoSolutionFoundNeverInfeasible) {
 TEST(Greedy, FeasibleOnRandomMultiCoverAndNeverBelowTheOptimum) {
   int feasible = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
-    const Instance in = testing::random_instance(seed, {.rows = 15, .columns = 12, .density = 0.4, .max_demand = 3, .conflicts = 3});
+    const Instance in = testing::random_instance(
+        seed, {.rows = 15, .columns = 12, .density = 0.4, .max_demand = 3, .conflicts = 3});
     GreedyBackend greedy;
     const Solution s = solve_checked(greedy, in, {});
     const auto opt = testing::brute_force_optimum(in);
     if (has_solution(s.status)) {
       ++feasible;
-      ASSERT_TRUE(opt.has_value()) << "greedy found a solution of an infeasible instance, seed " << seed;
+      ASSERT_TRUE(opt.has_value())
+          << "greedy found a solution of an infeasible instance, seed " << seed;
       EXPECT_GE(s.objective, *opt) << "seed " << seed;
     }
   }
@@ -81,7 +83,8 @@ TEST(Greedy, DeterministicAndNeverBelowKnownOptima) {
     const Solution a = solve_checked(greedy, in, {});
     ASSERT_EQ(a.status, SolveStatus::kFeasible) << k.name;
     if (k.proven) {
-      EXPECT_GE(a.objective, k.best) << k.name << ": below the proven optimum means a reader or checker bug";
+      EXPECT_GE(a.objective, k.best)
+          << k.name << ": below the proven optimum means a reader or checker bug";
     }
     const Solution b = solve_checked(greedy, in, {});
     EXPECT_EQ(a.columns, b.columns) << k.name;

@@ -8,7 +8,8 @@ namespace osvp {
 namespace {
 
 Instance two_by_two() {
-  return make_unicost_instance("t", CoverageMatrix::from_rows(2, {{ColumnIndex(0), ColumnIndex(1)}, {ColumnIndex(1)}}));
+  return make_unicost_instance(
+      "t", CoverageMatrix::from_rows(2, {{ColumnIndex(0), ColumnIndex(1)}, {ColumnIndex(1)}}));
 }
 
 std::string validation_error(const Instance& in) {
@@ -33,7 +34,8 @@ TEST(Instance, BothOrientationsOfTheMatrix) {
 TEST(Instance, ValidationNamesTheProblem) {
   Instance a = two_by_two();
   a.demand[RowIndex(1)] = 2;
-  EXPECT_EQ(validation_error(a), "instance t: row 1 demands 2 but only 1 columns cover it (unachievable)");
+  EXPECT_EQ(validation_error(a),
+            "instance t: row 1 demands 2 but only 1 columns cover it (unachievable)");
   Instance b = two_by_two();
   b.cost[ColumnIndex(0)] = std::nan("");
   EXPECT_EQ(validation_error(b), "instance t: column 0 has a non-finite cost");
@@ -52,8 +54,10 @@ TEST(Instance, ValidationNamesTheProblem) {
   EXPECT_EQ(validation_error(f), "instance t: a view position is not finite");
   Instance g = two_by_two();
   g.element_positions.assign(3, Eigen::Vector3d(0, 0, 0));
-  EXPECT_EQ(validation_error(g), "instance t: number of element positions differs from number of rows");
-  Instance h = make_unicost_instance("h", CoverageMatrix::from_rows(2, {{ColumnIndex(1), ColumnIndex(1)}}));
+  EXPECT_EQ(validation_error(g),
+            "instance t: number of element positions differs from number of rows");
+  Instance h =
+      make_unicost_instance("h", CoverageMatrix::from_rows(2, {{ColumnIndex(1), ColumnIndex(1)}}));
   EXPECT_EQ(validation_error(h), "instance h: row 0 lists column 1 twice");
 }
 

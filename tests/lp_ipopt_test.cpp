@@ -183,8 +183,12 @@ TEST(LpIpopt, BackendSolutionsAreFeasibleAndClaimsHonest) {
         {.rows = 14, .columns = 12, .density = 0.4, .max_demand = 3, .conflicts = 5, .fixed = 1});
     const auto opt = testing::brute_force_optimum(in);
     const Solution s = solve_checked(backend, in, {.seed = seed});  // throws if the checker objects
-    if (opt) EXPECT_LE(s.lower_bound, *opt + 1e-9) << seed;
-    if (s.status == SolveStatus::kInfeasible) EXPECT_FALSE(opt.has_value()) << seed;
+    if (opt) {
+      EXPECT_LE(s.lower_bound, *opt + 1e-9) << seed;
+    }
+    if (s.status == SolveStatus::kInfeasible) {
+      EXPECT_FALSE(opt.has_value()) << seed;
+    }
     if (has_solution(s.status)) {
       ++feasible;
       ASSERT_TRUE(opt.has_value());

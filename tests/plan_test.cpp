@@ -15,7 +15,9 @@ namespace {
 
 using testing::TempDir;
 
-nlohmann::json read_json(const std::string& path) { return parse_json_text(testing::read_text(path), path); }
+nlohmann::json read_json(const std::string& path) {
+  return parse_json_text(testing::read_text(path), path);
+}
 
 TEST(Plan, ReadmeMainJobWritesConsistentOutputs) {
   TempDir dir;
@@ -24,7 +26,8 @@ TEST(Plan, ReadmeMainJobWritesConsistentOutputs) {
   const auto r = testing::run_osvp("plan --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("movement"), std::string::npos) << r.out;
-  for (const char* f : {"plan.json", "transforms.json", "views.ply", "path.ply", "prior.bt", "plan.svg"})
+  for (const char* f :
+       {"plan.json", "transforms.json", "views.ply", "path.ply", "prior.bt", "plan.svg"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   const auto plan = read_json(out + "/plan.json");
   const auto transforms = read_json(out + "/transforms.json");
@@ -39,15 +42,20 @@ TEST(Plan, ReadmeMainJobWritesConsistentOutputs) {
     EXPECT_EQ(frames[k]["osvp_view"], views[k]["candidate"]);
     // transforms.json is the OpenGL convention: same position, y and z axes flipped.
     for (int i = 0; i < 3; ++i) {
-      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][3].get<double>(), views[k]["position"][i].get<double>());
-      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][0].get<double>(), views[k]["camera_to_world"][i][0].get<double>());
-      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][1].get<double>(), -views[k]["camera_to_world"][i][1].get<double>());
-      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][2].get<double>(), -views[k]["camera_to_world"][i][2].get<double>());
+      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][3].get<double>(),
+                       views[k]["position"][i].get<double>());
+      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][0].get<double>(),
+                       views[k]["camera_to_world"][i][0].get<double>());
+      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][1].get<double>(),
+                       -views[k]["camera_to_world"][i][1].get<double>());
+      EXPECT_DOUBLE_EQ(frames[k]["transform_matrix"][i][2].get<double>(),
+                       -views[k]["camera_to_world"][i][2].get<double>());
     }
     legs += views[k]["leg_cost"].get<double>();
   }
   EXPECT_NEAR(legs, plan["movement_cost"].get<double>(), 1e-9);
-  EXPECT_NEAR(plan["movement_cost_m"].get<double>(), 0.1 * plan["movement_cost"].get<double>(), 1e-12);
+  EXPECT_NEAR(plan["movement_cost_m"].get<double>(), 0.1 * plan["movement_cost"].get<double>(),
+              1e-12);
   EXPECT_EQ(views[0]["candidate"], plan["start_view"]);
   EXPECT_EQ(plan["solver"]["status"], "optimal");
   EXPECT_EQ(plan["solver"]["columns"].size(), views.size());
@@ -74,7 +82,9 @@ TEST(Plan, SelectionIsFeasibleAtTheSearchedBetaAndStartsAtTheNearestCandidate) {
   double best = 1e300;
   std::int32_t nearest = -1;
   for (std::int32_t j = 0; j < plan.built.instance.num_columns(); ++j) {
-    const double d = (plan.built.instance.view_positions[static_cast<std::size_t>(j)] - plan.options.initial_view).norm();
+    const double d = (plan.built.instance.view_positions[static_cast<std::size_t>(j)] -
+                      plan.options.initial_view)
+                         .norm();
     if (d < best) best = d, nearest = j;
   }
   EXPECT_EQ(plan.start_candidate, nearest);
@@ -99,7 +109,8 @@ TEST(Plan, FeasibilityProbesGiveThePaperResult) {
 TEST(Plan, DeterministicOutputs) {
   const PlanResult a = run_plan(small_plan()), b = run_plan(small_plan());
   ASSERT_EQ(a.views.size(), b.views.size());
-  for (std::size_t k = 0; k < a.views.size(); ++k) EXPECT_EQ(a.views[k].candidate, b.views[k].candidate);
+  for (std::size_t k = 0; k < a.views.size(); ++k)
+    EXPECT_EQ(a.views[k].candidate, b.views[k].candidate);
   EXPECT_EQ(a.movement_cost(), b.movement_cost());
   EXPECT_EQ(views_ply(a), views_ply(b));
   EXPECT_EQ(path_ply(a), path_ply(b));
@@ -115,7 +126,8 @@ TEST(Plan, RandomAndPatternBaselines) {
   random.seed = 2;
   const PlanResult r2 = run_plan(random);
   bool differs = false;
-  for (std::size_t k = 0; k < r.views.size(); ++k) differs |= r.views[k].candidate != r2.views[k].candidate;
+  for (std::size_t k = 0; k < r.views.size(); ++k)
+    differs |= r.views[k].candidate != r2.views[k].candidate;
   EXPECT_TRUE(differs) << "another seed, another random selection";
 
   PlanOptions pattern = small_plan();

@@ -233,7 +233,9 @@ TEST(Presolve, NeverChangesTheOptimumBruteForce) {
     }
     const auto reduced_opt = testing::brute_force_optimum(p.reduced);
     ASSERT_EQ(reduced_opt.has_value(), opt.has_value()) << "seed " << seed;
-    if (opt) EXPECT_NEAR(*reduced_opt + p.objective_offset, *opt, 1e-9) << "seed " << seed;
+    if (opt) {
+      EXPECT_NEAR(*reduced_opt + p.objective_offset, *opt, 1e-9) << "seed " << seed;
+    }
   }
   EXPECT_GT(infeasible, 10);
   EXPECT_GT(reduced_something, 100);
@@ -251,7 +253,9 @@ TEST(Presolve, NeverChangesTheOptimumCbc) {
     const auto reduced =
         p.reduced.num_rows() > 0 ? cbc_optimum(p.reduced) : std::optional<double>(0.0);
     ASSERT_EQ(reduced.has_value(), opt.has_value()) << "seed " << seed;
-    if (opt) EXPECT_NEAR(*reduced + p.objective_offset, *opt, 1e-6) << "seed " << seed;
+    if (opt) {
+      EXPECT_NEAR(*reduced + p.objective_offset, *opt, 1e-6) << "seed " << seed;
+    }
   }
 }
 
@@ -267,7 +271,9 @@ TEST(Presolve, PostsolvedSolutionsAreCheckedOnTheOriginalModel) {
     for (Backend* backend : {static_cast<Backend*>(&lp), static_cast<Backend*>(&greedy)}) {
       const PresolvedSolve r = solve_with_presolve_checked(*backend, in, {});
       ASSERT_TRUE(r.presolve.has_value());
-      if (r.solution.status == SolveStatus::kInfeasible) EXPECT_FALSE(opt.has_value()) << seed;
+      if (r.solution.status == SolveStatus::kInfeasible) {
+        EXPECT_FALSE(opt.has_value()) << seed;
+      }
       if (has_solution(r.solution.status)) {
         ASSERT_TRUE(opt.has_value()) << seed;
         EXPECT_GE(r.solution.objective, *opt - 1e-9) << seed;

@@ -11,7 +11,8 @@ namespace {
 TEST(Statistics, DescriptiveValuesByHand) {
   const std::vector<double> v{2, 4, 4, 4, 5, 5, 7, 9};
   EXPECT_DOUBLE_EQ(mean_of(v), 5.0);
-  EXPECT_NEAR(standard_deviation_of(v), std::sqrt(32.0 / 7.0), 1e-15);  // sum of squares 32, n - 1 = 7
+  EXPECT_NEAR(standard_deviation_of(v), std::sqrt(32.0 / 7.0),
+              1e-15);  // sum of squares 32, n - 1 = 7
   EXPECT_DOUBLE_EQ(median_of(v), 4.5);
   EXPECT_NEAR(geometric_mean_of({1, 10, 100}), 10.0, 1e-12);
   EXPECT_TRUE(std::isnan(mean_of({})));
@@ -23,7 +24,8 @@ TEST(Statistics, PairedTTestMatchesTTableQuantiles) {
   // (4.032143).
   auto with_t = [](double t, int n) {
     std::vector<double> d(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) d[static_cast<std::size_t>(i)] = (i % 2 ? 1.0 : -1.0);  // mean 0 (n even) or 1/n
+    for (int i = 0; i < n; ++i)
+      d[static_cast<std::size_t>(i)] = (i % 2 ? 1.0 : -1.0);  // mean 0 (n even) or 1/n
     // Shift to the mean that gives t.
     const double mean = [&] {
       double s = 0;

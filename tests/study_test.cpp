@@ -160,7 +160,9 @@ TEST(StudySpec, GridOrderPutsOursFirstAndMatchesBaselinesToTheirOursRun) {
       std::set<std::int64_t> here;
       for (const auto& r : part) here.insert(r.index);
       for (const auto& r : part)
-        if (r.matched_run) EXPECT_TRUE(here.count(*r.matched_run)) << r.index;
+        if (r.matched_run) {
+          EXPECT_TRUE(here.count(*r.matched_run)) << r.index;
+        }
     }
     EXPECT_EQ(total, static_cast<std::int64_t>(runs.size()));
   }
@@ -226,7 +228,9 @@ TEST(StudyRun, SchemaHeaderRowsAndCheckerVerdicts) {
     EXPECT_EQ(t.rows[k][t.column("checker")], "ok") << k;
     const std::string status = t.rows[k][t.column("status")];
     EXPECT_TRUE(status == "optimal" || status == "feasible") << k << " " << status;
-    if (t.rows[k][t.column("solver")] == "exact") EXPECT_EQ(status, "optimal") << k;
+    if (t.rows[k][t.column("solver")] == "exact") {
+      EXPECT_EQ(status, "optimal") << k;
+    }
   }
   // scp41 at alpha 1 with the file's unit demands: the known optimum 429.
   EXPECT_EQ(t.rows[8][t.column("object_name")], "scp41");
@@ -248,9 +252,10 @@ TEST(StudyRun, PlansAreEvaluatedOnTheTrueMeshAlsoWhenPlannedOnADegradedPrior) {
   const auto value = [&](std::size_t row, const std::string& column) {
     return t.rows[row][t.column(column)];
   };
-  const std::vector<std::string> eval_columns = {
-      "eval_exposed_voxels",      "eval_seen_by_1",      "eval_seen_by_2",         "eval_seen_by_alpha",
-      "eval_widest_baseline_deg", "eval_dispersion_deg", "eval_min_view_spacing_m"};
+  const std::vector<std::string> eval_columns = {"eval_exposed_voxels",      "eval_seen_by_1",
+                                                 "eval_seen_by_2",           "eval_seen_by_alpha",
+                                                 "eval_widest_baseline_deg", "eval_dispersion_deg",
+                                                 "eval_min_view_spacing_m"};
   // An explicit truth equal to the object is the default evaluation.
   for (const auto& c : eval_columns) EXPECT_EQ(value(0, c), value(1, c)) << c;
   EXPECT_EQ(value(0, "truth"), "self");

@@ -21,9 +21,13 @@ std::string shared_path(const std::string& relative) {
   return path;
 }
 
-std::string source_path(const std::string& relative) { return std::string(OSVP_SOURCE_DIR) + "/" + relative; }
+std::string source_path(const std::string& relative) {
+  return std::string(OSVP_SOURCE_DIR) + "/" + relative;
+}
 
-std::string osvp_binary() { return OSVP_BINARY; }
+std::string osvp_binary() {
+  return OSVP_BINARY;
+}
 
 TempDir::TempDir() {
   std::string pattern = (fs::temp_directory_path() / "osvp-test-XXXXXX").string();
@@ -59,7 +63,9 @@ CommandResult run_command(const std::string& command_line) {
   return r;
 }
 
-CommandResult run_osvp(const std::string& arguments) { return run_command("'" + osvp_binary() + "' " + arguments); }
+CommandResult run_osvp(const std::string& arguments) {
+  return run_command("'" + osvp_binary() + "' " + arguments);
+}
 
 std::optional<double> brute_force_optimum(const Instance& instance) {
   const std::int32_t n = instance.num_columns();
@@ -91,22 +97,28 @@ Instance random_instance(std::uint64_t seed, const RandomInstanceSpec& spec) {
   for (auto& row : rows) {
     for (std::int32_t j = 0; j < spec.columns; ++j)
       if (rng.uniform() < spec.density) row.emplace_back(j);
-    if (row.empty()) row.emplace_back(static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns))));
+    if (row.empty())
+      row.emplace_back(
+          static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns))));
   }
-  Instance instance = make_unicost_instance("random-" + std::to_string(seed), CoverageMatrix::from_rows(spec.columns, rows));
+  Instance instance = make_unicost_instance("random-" + std::to_string(seed),
+                                            CoverageMatrix::from_rows(spec.columns, rows));
   for (RowIndex i : index_range<RowIndex>(spec.rows)) {
     const auto size = instance.matrix.row_size(i);
-    instance.demand[i] = 1 + static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(std::min(spec.max_demand, size))));
+    instance.demand[i] = 1 + static_cast<std::int32_t>(rng.below(
+                                 static_cast<std::uint64_t>(std::min(spec.max_demand, size))));
   }
   if (!spec.unit_costs)
     for (auto& c : instance.cost) c = static_cast<double>(1 + rng.below(5));
   for (std::int32_t k = 0; k < spec.conflicts; ++k) {
     const auto a = static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns)));
     const auto b = static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns)));
-    if (a != b) instance.conflicts.push_back({ColumnIndex(std::min(a, b)), ColumnIndex(std::max(a, b))});
+    if (a != b)
+      instance.conflicts.push_back({ColumnIndex(std::min(a, b)), ColumnIndex(std::max(a, b))});
   }
   for (std::int32_t k = 0; k < spec.fixed; ++k)
-    instance.fixed_columns.emplace_back(static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns))));
+    instance.fixed_columns.emplace_back(
+        static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(spec.columns))));
   normalize_and_validate(instance);
   return instance;
 }

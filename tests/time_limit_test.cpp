@@ -48,7 +48,9 @@ constexpr double kRail507Optimum = 174;
 // A result at a time limit: a checked solution or "unknown", a valid bound, no false proof.
 void expect_honest(const Instance& model, const Solution& s, double optimum) {
   EXPECT_NE(s.status, SolveStatus::kInfeasible) << s.message;
-  if (s.status == SolveStatus::kOptimal) EXPECT_EQ(s.objective, optimum) << "a false optimal";
+  if (s.status == SolveStatus::kOptimal) {
+    EXPECT_EQ(s.objective, optimum) << "a false optimal";
+  }
   if (has_solution(s.status)) {
     const Verdict v = check_solution(model, s);
     EXPECT_TRUE(v.ok) << v.problem;

@@ -214,8 +214,12 @@ TEST_F(SphereVisibility, ViewsSeeingEachPlaceAreTheViewsOfItsVisibleCap) {
     for (std::size_t v = 0; v < m; ++v) {
       const double angle =
           std::acos(std::clamp(dirs[i].dot(scene_->views.directions[v]), -1.0, 1.0));
-      if (angle < inner) ASSERT_TRUE(near[v]) << "voxel " << i << " view " << v;
-      if (angle > outer) ASSERT_FALSE(near[v]) << "voxel " << i << " view " << v;
+      if (angle < inner) {
+        ASSERT_TRUE(near[v]) << "voxel " << i << " view " << v;
+      }
+      if (angle > outer) {
+        ASSERT_FALSE(near[v]) << "voxel " << i << " view " << v;
+      }
       share_cap += angle < cap ? 1 : 0;
     }
     share_seen += static_cast<double>(near.count());

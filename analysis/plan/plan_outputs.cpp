@@ -20,7 +20,9 @@ nlohmann::ordered_json number_or_null(double v) {
   return nullptr;
 }
 
-nlohmann::ordered_json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::ordered_json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 nlohmann::ordered_json matrix4(const Eigen::Matrix4d& m) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -45,7 +47,8 @@ nlohmann::ordered_json parameters_json(const PlanOptions& o) {
   p["visibility"] = visibility_method_name(o.visibility);
   p["planner"] = planner_kind_name(o.planner);
   if (o.planner != PlannerKind::kOptimized) p["count"] = o.count;
-  if (o.planner == PlannerKind::kPattern) p["pattern"] = o.pattern_file.empty() ? "tammes:" + std::to_string(o.count) : o.pattern_file;
+  if (o.planner == PlannerKind::kPattern)
+    p["pattern"] = o.pattern_file.empty() ? "tammes:" + std::to_string(o.count) : o.pattern_file;
   p["alpha"] = o.alpha;
   p["row_filter"] = row_filter_name(o.row_filter);
   p["filter_threshold"] = o.filter_threshold;
@@ -83,7 +86,8 @@ nlohmann::ordered_json plan_to_json(const PlanResult& plan) {
   j["seed"] = o.seed;
   j["units"] = {{"positions", "object units"}, {"metres_per_object_unit", m}};
   j["start_view"] = plan.start_candidate;
-  j["beta"] = plan.options.planner == PlannerKind::kOptimized ? nlohmann::ordered_json(plan.beta) : nullptr;
+  j["beta"] =
+      plan.options.planner == PlannerKind::kOptimized ? nlohmann::ordered_json(plan.beta) : nullptr;
   auto& views = j["views"] = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < plan.views.size(); ++k) {
     const PlannedView& v = plan.views[k];
@@ -97,7 +101,8 @@ nlohmann::ordered_json plan_to_json(const PlanResult& plan) {
                      {"leg_cost", v.leg_length},
                      {"leg_cost_m", v.leg_length * m}});
   }
-  j["camera_convention"] = "OpenCV: x right, y down, z towards the object; camera_to_world maps camera to object frame";
+  j["camera_convention"] =
+      "OpenCV: x right, y down, z towards the object; camera_to_world maps camera to object frame";
   j["movement_cost"] = plan.movement_cost();
   j["movement_cost_m"] = plan.movement_cost_m();
   j["path"] = {{"method", plan.path.method},
@@ -128,7 +133,8 @@ std::string views_ply(const PlanResult& plan) {
   const Instance& raw = plan.built.instance;
   std::vector<std::int32_t> order(static_cast<std::size_t>(raw.num_columns()), -1);
   for (std::size_t k = 0; k < plan.views.size(); ++k)
-    if (plan.views[k].candidate >= 0) order[static_cast<std::size_t>(plan.views[k].candidate)] = static_cast<std::int32_t>(k);
+    if (plan.views[k].candidate >= 0)
+      order[static_cast<std::size_t>(plan.views[k].candidate)] = static_cast<std::int32_t>(k);
   std::vector<Eigen::Vector3d> points = raw.view_positions;
   if (plan.options.planner == PlannerKind::kPattern)
     for (std::size_t k = 0; k < plan.views.size(); ++k) {
@@ -136,18 +142,28 @@ std::string views_ply(const PlanResult& plan) {
       order.push_back(static_cast<std::int32_t>(k));
     }
   std::ostringstream out;
-  out << "ply\nformat ascii 1.0\ncomment osvp views of " << raw.name
-      << "; object units (x " << format_double(plan.options.object_radius_m) << " m)\n"
+  out << "ply\nformat ascii 1.0\ncomment osvp views of " << raw.name << "; object units (x "
+      << format_double(plan.options.object_radius_m) << " m)\n"
       << "comment order = visiting order of planned views, -1 for unused candidates\n"
-      << "element vertex " << points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int order\nend_header\n";
+      << "element vertex " << points.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int "
+         "order\nend_header\n";
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Eigen::Vector3d& p = points[k];
     const bool start = order[k] == 0;
     const bool chosen = order[k] >= 0;
-    const int r = start ? 220 : chosen ? 30 : 170, g = start ? 40 : chosen ? 90 : 170, b = start ? 40 : chosen ? 220 : 170;
-    out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z()) << ' ' << r << ' ' << g
-        << ' ' << b << ' ' << order[k] << '\n';
+    const int r = start    ? 220
+                  : chosen ? 30
+                           : 170,
+              g = start    ? 40
+                  : chosen ? 90
+                           : 170,
+              b = start    ? 40
+                  : chosen ? 220
+                           : 170;
+    out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z()) << ' '
+        << r << ' ' << g << ' ' << b << ' ' << order[k] << '\n';
   }
   return out.str();
 }
@@ -156,10 +172,15 @@ std::string path_ply(const PlanResult& plan) {
   std::ostringstream out;
   const auto& w = plan.waypoints;
   out << "ply\nformat ascii 1.0\ncomment osvp path of " << plan.built.instance.name << ", "
-      << format_double(plan.movement_cost()) << " object units = " << format_double(plan.movement_cost_m()) << " m\n"
-      << "element vertex " << w.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-      << "element edge " << (w.empty() ? 0 : w.size() - 1) << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-  for (const auto& p : w) out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z()) << '\n';
+      << format_double(plan.movement_cost())
+      << " object units = " << format_double(plan.movement_cost_m()) << " m\n"
+      << "element vertex " << w.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
+      << "element edge " << (w.empty() ? 0 : w.size() - 1)
+      << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  for (const auto& p : w)
+    out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z())
+        << '\n';
   for (std::size_t k = 1; k < w.size(); ++k) out << k - 1 << ' ' << k << '\n';
   return out.str();
 }
@@ -174,26 +195,32 @@ std::string plan_picture_svg(const PlanResult& plan) {
       << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "<text x=\"%g\" y=\"28\" font-size=\"20\" font-weight=\"bold\">osvp plan: %s (%s)</text>\n"
-                "<text x=\"%g\" y=\"52\" font-size=\"14\">%zu views, alpha %d, beta %s, movement cost %.3f m "
-                "(%.3f object units)%s</text>\n",
-                kMargin, plan.built.instance.name.c_str(), planner_kind_name(plan.options.planner).c_str(), kMargin,
-                plan.views.size(), plan.options.alpha,
-                plan.options.planner == PlannerKind::kOptimized ? format_fixed(plan.beta, 2).c_str() : "-",
-                plan.movement_cost_m(), plan.movement_cost(), plan.path.optimal ? ", path proved shortest" : "");
+  std::snprintf(
+      buf, sizeof buf,
+      "<text x=\"%g\" y=\"28\" font-size=\"20\" font-weight=\"bold\">osvp plan: %s (%s)</text>\n"
+      "<text x=\"%g\" y=\"52\" font-size=\"14\">%zu views, alpha %d, beta %s, movement cost %.3f m "
+      "(%.3f object units)%s</text>\n",
+      kMargin, plan.built.instance.name.c_str(), planner_kind_name(plan.options.planner).c_str(),
+      kMargin, plan.views.size(), plan.options.alpha,
+      plan.options.planner == PlannerKind::kOptimized ? format_fixed(plan.beta, 2).c_str() : "-",
+      plan.movement_cost_m(), plan.movement_cost(),
+      plan.path.optimal ? ", path proved shortest" : "");
   svg << buf;
   const Instance& raw = plan.built.instance;
   for (int panel = 0; panel < 2; ++panel) {
     const double ox = kMargin + panel * (kPanel + kMargin) + kPanel / 2;
     const double oy = kTop + kPanel / 2;
     auto project = [&](const Eigen::Vector3d& p) {
-      return Eigen::Vector2d(ox + scale * p.x(), oy - scale * (panel == 0 ? p.y() : p.z() - plan.options.view_radius / 2));
+      return Eigen::Vector2d(
+          ox + scale * p.x(),
+          oy - scale * (panel == 0 ? p.y() : p.z() - plan.options.view_radius / 2));
     };
-    svg << "<rect x=\"" << ox - kPanel / 2 << "\" y=\"" << kTop << "\" width=\"" << kPanel << "\" height=\"" << kPanel
-        << "\" fill=\"none\" stroke=\"#999\"/>\n";
-    svg << "<text x=\"" << ox - kPanel / 2 + 8 << "\" y=\"" << kTop + 20 << "\" font-size=\"14\" fill=\"#444\">"
-        << (panel == 0 ? "from above (x right, y up)" : "from the side (x right, z up)") << "</text>\n";
+    svg << "<rect x=\"" << ox - kPanel / 2 << "\" y=\"" << kTop << "\" width=\"" << kPanel
+        << "\" height=\"" << kPanel << "\" fill=\"none\" stroke=\"#999\"/>\n";
+    svg << "<text x=\"" << ox - kPanel / 2 + 8 << "\" y=\"" << kTop + 20
+        << "\" font-size=\"14\" fill=\"#444\">"
+        << (panel == 0 ? "from above (x right, y up)" : "from the side (x right, z up)")
+        << "</text>\n";
     // Object voxels, lightly.
     svg << "<g fill=\"#8a8a8a\">\n";
     // One square per projected voxel column (darker where more voxels project), not per voxel.
@@ -204,8 +231,11 @@ std::string plan_picture_svg(const PlanResult& plan) {
       ++columns[{std::lround(q.x() / cell), std::lround(q.y() / cell)}];
     }
     for (const auto& [key, count] : columns) {
-      std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill-opacity=\"%.2f\"/>",
-                    key.first * cell - cell / 2, key.second * cell - cell / 2, cell, cell, std::min(0.9, 0.25 + 0.12 * count));
+      std::snprintf(
+          buf, sizeof buf,
+          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill-opacity=\"%.2f\"/>",
+          key.first * cell - cell / 2, key.second * cell - cell / 2, cell, cell,
+          std::min(0.9, 0.25 + 0.12 * count));
       svg << buf;
     }
     svg << "\n</g>\n<g fill=\"none\" stroke=\"#b8c4d6\" stroke-width=\"1\">\n";
@@ -216,7 +246,8 @@ std::string plan_picture_svg(const PlanResult& plan) {
     }
     svg << "\n</g>\n";
     // The path.
-    svg << "<polyline fill=\"none\" stroke=\"#e08a00\" stroke-width=\"2\" stroke-opacity=\"0.85\" points=\"";
+    svg << "<polyline fill=\"none\" stroke=\"#e08a00\" stroke-width=\"2\" stroke-opacity=\"0.85\" "
+           "points=\"";
     for (const auto& w : plan.waypoints) {
       const Eigen::Vector2d q = project(w);
       std::snprintf(buf, sizeof buf, "%.1f,%.1f ", q.x(), q.y());
@@ -227,16 +258,20 @@ std::string plan_picture_svg(const PlanResult& plan) {
     for (std::size_t k = 0; k < plan.views.size(); ++k) {
       const Eigen::Vector2d q = project(plan.views[k].position);
       std::snprintf(buf, sizeof buf,
-                    "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"8\" fill=\"%s\" stroke=\"white\" stroke-width=\"1\"/>"
-                    "<text x=\"%.1f\" y=\"%.1f\" font-size=\"9\" fill=\"white\" text-anchor=\"middle\">%zu</text>\n",
+                    "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"8\" fill=\"%s\" stroke=\"white\" "
+                    "stroke-width=\"1\"/>"
+                    "<text x=\"%.1f\" y=\"%.1f\" font-size=\"9\" fill=\"white\" "
+                    "text-anchor=\"middle\">%zu</text>\n",
                     q.x(), q.y(), k == 0 ? "#d62828" : "#1f5fbf", q.x(), q.y() + 3, k + 1);
       svg << buf;
     }
   }
-  std::snprintf(buf, sizeof buf,
-                "<text x=\"%g\" y=\"%g\" font-size=\"13\" fill=\"#333\">red: start view (1); blue: planned views in "
-                "visiting order; orange: path; light circles: the %d candidates; grey: prior voxels</text>\n",
-                kMargin, kTop + kPanel + 30, raw.num_columns());
+  std::snprintf(
+      buf, sizeof buf,
+      "<text x=\"%g\" y=\"%g\" font-size=\"13\" fill=\"#333\">red: start view (1); blue: planned "
+      "views in "
+      "visiting order; orange: path; light circles: the %d candidates; grey: prior voxels</text>\n",
+      kMargin, kTop + kPanel + 30, raw.num_columns());
   svg << buf << "</svg>\n";
   return svg.str();
 }
@@ -253,7 +288,8 @@ void write_plan_outputs(const PlanResult& plan, const std::string& directory) {
   osvp.mesh_rotation = plan.options.mesh_rotation;
   t.osvp = osvp;
   for (std::size_t k = 0; k < plan.views.size(); ++k)
-    t.frames.push_back(make_frame(plan.views[k].pose, plan.views[k].candidate, static_cast<std::int32_t>(k)));
+    t.frames.push_back(
+        make_frame(plan.views[k].pose, plan.views[k].candidate, static_cast<std::int32_t>(k)));
   const std::string transforms = transforms_to_json(t).dump(2) + "\n";
   const std::string svg = plan_picture_svg(plan);
   const std::string vply = views_ply(plan), pply = path_ply(plan);

@@ -19,7 +19,8 @@ namespace {
 
 class StageTimer {
  public:
-  explicit StageTimer(std::vector<StageTime>& times) : times_(times), last_(std::chrono::steady_clock::now()) {}
+  explicit StageTimer(std::vector<StageTime>& times)
+      : times_(times), last_(std::chrono::steady_clock::now()) {}
   void done(const std::string& stage) {
     const auto now = std::chrono::steady_clock::now();
     times_.push_back({stage, std::chrono::duration<double>(now - last_).count()});
@@ -38,10 +39,13 @@ void check_interrupt(const std::atomic<bool>* interrupt) {
 
 void check_options(const PlanOptions& o) {
   if (o.alpha < 1) throw InputError("--alpha must be at least 1");
-  if (!(o.object_radius_m > 0) || !std::isfinite(o.object_radius_m)) throw InputError("--object-radius must be positive");
+  if (!(o.object_radius_m > 0) || !std::isfinite(o.object_radius_m))
+    throw InputError("--object-radius must be positive");
   if (!o.initial_view.allFinite()) throw InputError("--initial-view must be finite");
-  if (o.initial_view.z() < 0) throw InputError("--initial-view must lie on the upper hemisphere (z >= 0)");
-  if (o.beta && (!(*o.beta >= 0) || !std::isfinite(*o.beta))) throw InputError("--beta must be a finite number >= 0");
+  if (o.initial_view.z() < 0)
+    throw InputError("--initial-view must lie on the upper hemisphere (z >= 0)");
+  if (o.beta && (!(*o.beta >= 0) || !std::isfinite(*o.beta)))
+    throw InputError("--beta must be a finite number >= 0");
   if (!(o.time_limit_seconds > 0)) throw InputError("--time-limit must be positive");
   if (!(o.total_time_limit_seconds > 0)) throw InputError("--total-time-limit must be positive");
   if (!(o.view_radius > 0) || !std::isfinite(o.view_radius))
@@ -51,11 +55,15 @@ void check_options(const PlanOptions& o) {
     throw InputError("--obstacle-radius " + format_double(o.obstacle_radius) +
                      " must be positive and smaller than the view radius " +
                      format_double(o.view_radius));
-  if (o.planner != PlannerKind::kOptimized && o.count < 1) throw InputError("--count must be at least 1 for a baseline planner");
+  if (o.planner != PlannerKind::kOptimized && o.count < 1)
+    throw InputError("--count must be at least 1 for a baseline planner");
 }
 
-std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, std::int32_t count, std::uint64_t seed) {
-  if (count > n) throw InputError("--count " + std::to_string(count) + " exceeds the " + std::to_string(n) + " candidate views");
+std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, std::int32_t count,
+                                           std::uint64_t seed) {
+  if (count > n)
+    throw InputError("--count " + std::to_string(count) + " exceeds the " + std::to_string(n) +
+                     " candidate views");
   std::vector<std::int32_t> others;
   for (std::int32_t j = 0; j < n; ++j)
     if (j != start) others.push_back(j);
@@ -81,7 +89,8 @@ std::string planner_kind_name(PlannerKind kind) {
   return "?";
 }
 
-Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front, const Eigen::Vector3d& initial_view) {
+Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front,
+                               const Eigen::Vector3d& initial_view) {
   auto axis = [](const std::string& name, const char* flag) -> Eigen::Vector3d {
     if (name.size() == 2 && (name[0] == '+' || name[0] == '-')) {
       const double s = name[0] == '+' ? 1.0 : -1.0;
@@ -92,7 +101,8 @@ Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front, 
     throw InputError(std::string(flag) + " '" + name + "' is not an axis (+x, -x, +y, -y, +z, -z)");
   };
   const Eigen::Vector3d u = axis(up, "--up");
-  Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(u, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Matrix3d r =
+      Eigen::Quaterniond::FromTwoVectors(u, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   if (!front.empty()) {
     const Eigen::Vector3d f = r * axis(front, "--front");
     if (std::abs(f.z()) > 0.5) throw InputError("--front must be perpendicular to --up");
@@ -147,7 +157,8 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.model = formulate(raw, f);
       timer.done("formulate");
       so.time_limit_seconds = std::min(so.time_limit_seconds, std::max(0.0, total.remaining()));
-      plan.solution = solve_with_presolve_checked(*backend, plan.model->model, so, options.presolve).solution;
+      plan.solution =
+          solve_with_presolve_checked(*backend, plan.model->model, so, options.presolve).solution;
       plan.beta = *options.beta;
       timer.done("solve");
     } else {
@@ -187,21 +198,26 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
     }
     for (ColumnIndex j : plan.solution->columns) candidates.push_back(j.value());
   } else if (options.planner == PlannerKind::kRandom) {
-    candidates = random_selection(raw.num_columns(), plan.start_candidate, options.count, options.seed);
+    candidates =
+        random_selection(raw.num_columns(), plan.start_candidate, options.count, options.seed);
     timer.done("random selection");
   }
   if (options.planner == PlannerKind::kPattern) {
-    const ViewSpace pattern = make_view_space(options.pattern_file.empty() ? std::to_string(options.count) : options.pattern_file,
-                                              options.view_radius);
+    const ViewSpace pattern = make_view_space(
+        options.pattern_file.empty() ? std::to_string(options.count) : options.pattern_file,
+        options.view_radius);
     points = pattern.positions();
-    if (!options.pattern_file.empty() && options.count > 0 && static_cast<std::int32_t>(points.size()) != options.count)
-      throw InputError(options.pattern_file + ": holds " + std::to_string(points.size()) + " views but --count is " +
-                       std::to_string(options.count));
+    if (!options.pattern_file.empty() && options.count > 0 &&
+        static_cast<std::int32_t>(points.size()) != options.count)
+      throw InputError(options.pattern_file + ": holds " + std::to_string(points.size()) +
+                       " views but --count is " + std::to_string(options.count));
     start_index = nearest_candidate(points, options.initial_view).value();
     timer.done("pattern");
   } else {
-    for (std::int32_t c : candidates) points.push_back(raw.view_positions[static_cast<std::size_t>(c)]);
-    start_index = static_cast<std::int32_t>(std::find(candidates.begin(), candidates.end(), plan.start_candidate) - candidates.begin());
+    for (std::int32_t c : candidates)
+      points.push_back(raw.view_positions[static_cast<std::size_t>(c)]);
+    start_index = static_cast<std::int32_t>(
+        std::find(candidates.begin(), candidates.end(), plan.start_candidate) - candidates.begin());
     if (start_index == static_cast<std::int32_t>(candidates.size()))
       throw InputError("internal: the start view is not in the selection");
   }

@@ -39,8 +39,9 @@ std::string planner_kind_name(PlannerKind kind);  // "ours", "random", "pattern"
 struct PlanOptions {
   // Object and frame.
   std::string mesh = "builtin:default";
-  std::shared_ptr<const TriangleMesh> mesh_data;  // planned on instead of loading `mesh` (e.g. a degraded prior)
-  std::string name;                               // overrides the object name derived from `mesh`
+  std::shared_ptr<const TriangleMesh>
+      mesh_data;     // planned on instead of loading `mesh` (e.g. a degraded prior)
+  std::string name;  // overrides the object name derived from `mesh`
   Eigen::Matrix3d mesh_rotation = Eigen::Matrix3d::Identity();
   double object_radius_m = 0.1;
   // View space, voxels, visibility.
@@ -53,7 +54,7 @@ struct PlanOptions {
   RowFilter row_filter = RowFilter::kPaperCompatible;
   std::int32_t filter_threshold = 20;
   Eigen::Vector3d initial_view = kDefaultInitialView;  // object units
-  std::optional<double> beta;  // fixed beta (no search)
+  std::optional<double> beta;                          // fixed beta (no search)
   BetaSearchMode beta_search = BetaSearchMode::kPaperGrid;
   bool optimal_probes = false;  // see BetaSearchOptions
   // Solver.
@@ -85,13 +86,13 @@ struct PlanResult {
   PlanOptions options;
   BuiltInstance built;  // prior, voxels, candidate views, raw instance
   std::int32_t start_candidate = 0;
-  std::optional<FormulatedModel> model;     // optimized planner only
-  std::optional<BetaSearchResult> search;   // when beta was searched
-  std::optional<Solution> solution;         // optimized planner only (checked)
+  std::optional<FormulatedModel> model;    // optimized planner only
+  std::optional<BetaSearchResult> search;  // when beta was searched
+  std::optional<Solution> solution;        // optimized planner only (checked)
   double beta = 0;
   OpenPath path;
-  std::vector<PlannedView> views;           // in visiting order
-  std::vector<Eigen::Vector3d> waypoints;   // along the whole path
+  std::vector<PlannedView> views;          // in visiting order
+  std::vector<Eigen::Vector3d> waypoints;  // along the whole path
   std::vector<StageTime> times;
   double seconds = 0;
 
@@ -104,6 +105,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
 
 // Rotation that maps the mesh's `up` axis to +Z and then turns its `front` axis (if given)
 // towards the azimuth of `initial_view`. Axes are "+x", "-y", ...
-Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front, const Eigen::Vector3d& initial_view);
+Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front,
+                               const Eigen::Vector3d& initial_view);
 
 }  // namespace osvp

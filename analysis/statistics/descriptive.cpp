@@ -41,7 +41,8 @@ double geometric_mean_of(const std::vector<double>& values) {
 }
 
 PairedTTest paired_t_test(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) throw std::invalid_argument("paired t-test of samples of different sizes");
+  if (a.size() != b.size())
+    throw std::invalid_argument("paired t-test of samples of different sizes");
   PairedTTest r;
   r.pairs = static_cast<int>(a.size());
   if (r.pairs < 2) return r;

@@ -18,7 +18,7 @@ struct PairedTTest {
   double mean_difference = 0;  // mean of a_i - b_i
   double t = 0;
   int degrees_of_freedom = 0;
-  double p_two_sided = 1;      // 1 when undefined (fewer than 2 pairs, or all differences equal)
+  double p_two_sided = 1;  // 1 when undefined (fewer than 2 pairs, or all differences equal)
 };
 
 // Student's paired t-test of a against b (same length). The p-value uses the regularized

@@ -69,7 +69,8 @@ void check_claims(RunOutcome& out) {
 }
 
 void run_mesh(const StudySpec& spec, const StudyRun& run, const LoadedObject& loaded,
-              std::optional<std::int32_t> matched_views, const std::atomic<bool>* interrupt, RunOutcome& out) {
+              std::optional<std::int32_t> matched_views, const std::atomic<bool>* interrupt,
+              RunOutcome& out) {
   const StudyObject& object = spec.objects[run.object];
   PlanOptions o = spec.plan;
   o.mesh = object.path;
@@ -109,7 +110,8 @@ void run_mesh(const StudySpec& spec, const StudyRun& run, const LoadedObject& lo
     for (const auto& v : out.plan->views) positions.push_back(v.position);
     EvaluationOptions eo;
     eo.metres_per_unit = o.object_radius_m;
-    out.proxies = evaluate_views_on_voxels(*loaded.truth_voxels, positions, run.alpha.value_or(o.alpha), eo);
+    out.proxies =
+        evaluate_views_on_voxels(*loaded.truth_voxels, positions, run.alpha.value_or(o.alpha), eo);
   }
   out.seconds_total = out.plan->seconds;
   if (run.planner != PlannerKind::kOptimized) {
@@ -199,7 +201,8 @@ std::vector<LoadedObject> load_study_objects(const StudySpec& spec) {
   for (const auto& object : spec.objects) {
     LoadedObject loaded;
     if (object.kind == ObjectKind::kMesh) {
-      const TriangleMesh mesh = load_mesh_source(object.path);  // a bad mesh fails here, before any run
+      const TriangleMesh mesh =
+          load_mesh_source(object.path);  // a bad mesh fails here, before any run
       loaded.name = instance_name_for(object.path);
       if (!object.degrade.empty()) {
         loaded.prior = std::make_shared<const TriangleMesh>(degrade_mesh(mesh, object.degrade));
@@ -208,9 +211,10 @@ std::vector<LoadedObject> load_study_objects(const StudySpec& spec) {
       if (spec.evaluate) {
         // The truth in the plan's frame: the same rotation, then its own normalization.
         const TriangleMesh truth = object.truth.empty() ? mesh : load_mesh_source(object.truth);
-        const Eigen::Matrix3d rotation = frame_rotation(object.up, object.front, spec.plan.initial_view);
-        loaded.truth_voxels = std::make_shared<const SurfaceVoxels>(
-            voxelize_surface(mesh_in_plan_frame(truth, rotation), grid_resolution(EvaluationOptions().grid)));
+        const Eigen::Matrix3d rotation =
+            frame_rotation(object.up, object.front, spec.plan.initial_view);
+        loaded.truth_voxels = std::make_shared<const SurfaceVoxels>(voxelize_surface(
+            mesh_in_plan_frame(truth, rotation), grid_resolution(EvaluationOptions().grid)));
       }
     } else {
       const Deadline clock;

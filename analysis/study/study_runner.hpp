@@ -42,9 +42,9 @@ namespace osvp {
 struct LoadedObject {
   std::string name;  // the instance's name
   bool has_geometry = true;
-  std::shared_ptr<const TriangleMesh> prior;         // meshes with a degradation: what is planned on
+  std::shared_ptr<const TriangleMesh> prior;  // meshes with a degradation: what is planned on
   std::shared_ptr<const SurfaceVoxels> truth_voxels;  // meshes: the true surface, in the plan frame
-  std::optional<Instance> raw;  // instance objects
+  std::optional<Instance> raw;                        // instance objects
   double read_seconds = 0;
 };
 

@@ -142,28 +142,45 @@ const std::vector<StudyColumn>& study_columns() {
        [](const RunOutcome& o) { return o.plan ? boolean(o.plan->path.optimal) : ""; }},
       // Geometric coverage proxies on the true mesh (analysis/evaluation), not image metrics.
       {"truth", R::kKey, "meshes: the true mesh the plan is evaluated on (self: the object)",
-       [](const RunOutcome& o) { return is_mesh(o) ? (object(o).truth.empty() ? std::string("self") : object(o).truth) : ""; }},
-      {"degrade", R::kKey, "meshes: the degradation of the object planned on (a prior), empty: none",
+       [](const RunOutcome& o) {
+         return is_mesh(o) ? (object(o).truth.empty() ? std::string("self") : object(o).truth) : "";
+       }},
+      {"degrade", R::kKey,
+       "meshes: the degradation of the object planned on (a prior), empty: none",
        [](const RunOutcome& o) { return is_mesh(o) ? object(o).degrade : ""; }},
-      {"eval_exposed_voxels", R::kResult, "true surface voxels visible from outside (the shares' denominator)",
-       [](const RunOutcome& o) { return o.proxies ? std::to_string(o.proxies->exposed_voxels) : ""; }},
+      {"eval_exposed_voxels", R::kResult,
+       "true surface voxels visible from outside (the shares' denominator)",
+       [](const RunOutcome& o) {
+         return o.proxies ? std::to_string(o.proxies->exposed_voxels) : "";
+       }},
       {"eval_seen_by_1", R::kResult, "proxy: share of the true surface seen by >= 1 planned view",
        [](const RunOutcome& o) { return o.proxies ? number(o.proxies->share_seen_by_1) : ""; }},
       {"eval_seen_by_2", R::kResult, "proxy: share seen by >= 2 planned views",
        [](const RunOutcome& o) { return o.proxies ? number(o.proxies->share_seen_by_2) : ""; }},
       {"eval_seen_by_alpha", R::kResult, "proxy: share seen by >= alpha planned views",
        [](const RunOutcome& o) { return o.proxies ? number(o.proxies->share_seen_by_alpha) : ""; }},
-      {"eval_widest_baseline_deg", R::kResult, "proxy: mean widest angle between two views of a voxel (seen by >= 2)",
-       [](const RunOutcome& o) { return o.proxies ? number(o.proxies->mean_widest_baseline_degrees) : ""; }},
-      {"eval_dispersion_deg", R::kResult, "proxy: mean angle of a voxel's viewing directions to their mean",
-       [](const RunOutcome& o) { return o.proxies ? number(o.proxies->mean_dispersion_degrees) : ""; }},
+      {"eval_widest_baseline_deg", R::kResult,
+       "proxy: mean widest angle between two views of a voxel (seen by >= 2)",
+       [](const RunOutcome& o) {
+         return o.proxies ? number(o.proxies->mean_widest_baseline_degrees) : "";
+       }},
+      {"eval_dispersion_deg", R::kResult,
+       "proxy: mean angle of a voxel's viewing directions to their mean",
+       [](const RunOutcome& o) {
+         return o.proxies ? number(o.proxies->mean_dispersion_degrees) : "";
+       }},
       {"eval_min_view_spacing_m", R::kResult, "smallest distance between two planned views, metres",
        [](const RunOutcome& o) {
-         return o.proxies ? number(o.proxies->min_nearest_view_distance * o.proxies->metres_per_unit) : "";
+         return o.proxies
+                    ? number(o.proxies->min_nearest_view_distance * o.proxies->metres_per_unit)
+                    : "";
        }},
-      {"eval_mean_view_spacing_m", R::kResult, "mean nearest-neighbour distance of the planned views, metres",
+      {"eval_mean_view_spacing_m", R::kResult,
+       "mean nearest-neighbour distance of the planned views, metres",
        [](const RunOutcome& o) {
-         return o.proxies ? number(o.proxies->mean_nearest_view_distance * o.proxies->metres_per_unit) : "";
+         return o.proxies
+                    ? number(o.proxies->mean_nearest_view_distance * o.proxies->metres_per_unit)
+                    : "";
        }},
       {"checker", R::kResult,
        "the independent checker on the model and solution: ok or the first violation",

@@ -34,7 +34,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (fs::is_directory(path_)) throw InputError(path_, 0, "cannot write: is a directory");
   temp_path_ = temporary_sibling(path_);
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+  if (file_ == nullptr)
+    throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {

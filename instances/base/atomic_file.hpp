@@ -35,7 +35,8 @@ class AtomicFile {
 
 // Writes `content` (or what `write` streams) to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& content);
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 // Replaces directory `path` by a fully written one: `fill` writes into a fresh temporary
 // directory that is renamed onto `path` only when `fill` returns.

@@ -15,7 +15,8 @@ inline std::string format_double(double value) {
 // Fixed number of decimals, for tables meant to be read by people.
 inline std::string format_fixed(double value, int decimals) {
   char buffer[64];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  auto [ptr, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   return std::string(buffer, ptr);
 }
 

@@ -13,7 +13,9 @@
 namespace osvp {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
 
 std::string quoted(std::string_view token) {
   constexpr std::size_t kMax = 40;
@@ -76,7 +78,8 @@ std::string_view TextReader::token(std::string_view what) {
     const std::size_t last = text_.find_last_not_of(" \t\r\n\f\v");
     token_line_ = last == std::string::npos
                       ? 1
-                      : 1 + std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(last), '\n');
+                      : 1 + std::count(text_.begin(),
+                                       text_.begin() + static_cast<std::ptrdiff_t>(last), '\n');
     fail("unexpected end of file while reading " + std::string(what) + " (truncated file?)");
   }
   const std::size_t start = pos_;
@@ -125,7 +128,8 @@ void TextReader::skip_comments() {
 std::int64_t TextReader::integer(std::string_view what) {
   const std::string_view t = token(what);
   std::int64_t v;
-  if (!parse_int64(t, v)) fail("expected an integer for " + std::string(what) + ", found " + quoted(t));
+  if (!parse_int64(t, v))
+    fail("expected an integer for " + std::string(what) + ", found " + quoted(t));
   return v;
 }
 
@@ -157,7 +161,9 @@ void TextReader::expect_end() {
   }
 }
 
-void TextReader::fail(const std::string& problem) const { throw InputError(name_, token_line_, problem); }
+void TextReader::fail(const std::string& problem) const {
+  throw InputError(name_, token_line_, problem);
+}
 
 void TextReader::fail_at_current_line(const std::string& problem) {
   token_line_ = line_;

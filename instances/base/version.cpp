@@ -9,8 +9,12 @@
 
 namespace osvp {
 
-std::string osvp_version() { return OSVP_VERSION; }
-std::string osvp_git_commit() { return OSVP_GIT_COMMIT; }
+std::string osvp_version() {
+  return OSVP_VERSION;
+}
+std::string osvp_git_commit() {
+  return OSVP_GIT_COMMIT;
+}
 
 std::string compiler_version() {
 #if defined(__clang__)

@@ -20,13 +20,18 @@ struct FormatName {
   const char* name;
 };
 constexpr FormatName kFormatNames[] = {
-    {InstanceFormat::kNative, "native"},   {InstanceFormat::kOrlibRows, "orlib"},
-    {InstanceFormat::kOrlibRail, "rail"},  {InstanceFormat::kSteiner, "steiner"},
-    {InstanceFormat::kMatrixMarket, "mtx"}, {InstanceFormat::kMps, "mps"},
+    {InstanceFormat::kNative, "native"},
+    {InstanceFormat::kOrlibRows, "orlib"},
+    {InstanceFormat::kOrlibRail, "rail"},
+    {InstanceFormat::kSteiner, "steiner"},
+    {InstanceFormat::kMatrixMarket, "mtx"},
+    {InstanceFormat::kMps, "mps"},
     {InstanceFormat::kLp, "lp"},
 };
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 std::string first_bytes(const std::string& path, std::size_t n) {
   std::ifstream in(path, std::ios::binary);
@@ -61,7 +66,8 @@ InstanceFormat detect_input_format(const std::string& path) {
   const std::size_t start = head.find_first_not_of(" \t\r\n");
   head = start == std::string::npos ? "" : head.substr(start);
   if (starts_with(head, kNativeMagic)) return InstanceFormat::kNative;
-  if (starts_with(head, "#")) return InstanceFormat::kNative;  // only the native format has comments
+  if (starts_with(head, "#"))
+    return InstanceFormat::kNative;  // only the native format has comments
   if (starts_with(head, "%%MatrixMarket")) return InstanceFormat::kMatrixMarket;
   const std::string name = std::filesystem::path(path).filename().string();
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -81,12 +87,14 @@ InstanceFormat detect_output_format(const std::string& path) {
   if (ext == ".mps") return InstanceFormat::kMps;
   if (ext == ".lp") return InstanceFormat::kLp;
   if (ext == ".mtx") return InstanceFormat::kMatrixMarket;
-  throw InputError(path, 0, "cannot tell the output format from the extension '" + ext +
-                                "' (use .osvp, .txt, .mps, .lp or .mtx, or --format)");
+  throw InputError(path, 0,
+                   "cannot tell the output format from the extension '" + ext +
+                       "' (use .osvp, .txt, .mps, .lp or .mtx, or --format)");
 }
 
 Instance read_instance(const std::string& path, std::optional<InstanceFormat> format) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, 0, "is a directory, not an instance file");
+  if (std::filesystem::is_directory(path))
+    throw InputError(path, 0, "is a directory, not an instance file");
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "no such file");
   const InstanceFormat f = format.value_or(detect_input_format(path));
   switch (f) {
@@ -114,7 +122,8 @@ Instance read_instance(const std::string& path, std::optional<InstanceFormat> fo
   }
 }
 
-void write_instance(const Instance& instance, const std::string& path, std::optional<InstanceFormat> format) {
+void write_instance(const Instance& instance, const std::string& path,
+                    std::optional<InstanceFormat> format) {
   const InstanceFormat f = format.value_or(detect_output_format(path));
   if (f == InstanceFormat::kMatrixMarket) {
     write_matrix_market(instance, path);

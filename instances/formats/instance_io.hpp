@@ -22,7 +22,8 @@ InstanceFormat detect_input_format(const std::string& path);
 // Output by extension: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx.
 InstanceFormat detect_output_format(const std::string& path);
 
-Instance read_instance(const std::string& path, std::optional<InstanceFormat> format = std::nullopt);
+Instance read_instance(const std::string& path,
+                       std::optional<InstanceFormat> format = std::nullopt);
 // Atomic: the destination is complete or untouched.
 void write_instance(const Instance& instance, const std::string& path,
                     std::optional<InstanceFormat> format = std::nullopt);

@@ -8,7 +8,9 @@
 namespace osvp {
 namespace {
 
-std::string var(ColumnIndex j) { return "x" + std::to_string(j.value()); }
+std::string var(ColumnIndex j) {
+  return "x" + std::to_string(j.value());
+}
 
 std::string model_name(const Instance& instance) {
   std::string name = instance.name.empty() ? "osvp" : instance.name;
@@ -43,7 +45,8 @@ void write_free_mps(const Instance& instance, std::ostream& out) {
   const auto conflict_rows = conflicts_by_column(instance);
   for (ColumnIndex j : index_range<ColumnIndex>(instance.num_columns())) {
     out << ' ' << var(j) << " obj " << format_double(instance.cost[j]) << '\n';
-    for (RowIndex i : instance.matrix.rows_of(j)) out << ' ' << var(j) << " r" << i.value() << " 1\n";
+    for (RowIndex i : instance.matrix.rows_of(j))
+      out << ' ' << var(j) << " r" << i.value() << " 1\n";
     for (std::size_t e : conflict_rows[static_cast<std::size_t>(j.value())])
       out << ' ' << var(j) << " k" << e << " 1\n";
   }
@@ -87,8 +90,8 @@ void write_cplex_lp(const Instance& instance, std::ostream& out) {
     out << " >= " << instance.demand[i] << '\n';
   }
   for (std::size_t e = 0; e < instance.conflicts.size(); ++e)
-    out << " k" << e << ": " << var(instance.conflicts[e].first) << " + " << var(instance.conflicts[e].second)
-        << " <= 1\n";
+    out << " k" << e << ": " << var(instance.conflicts[e].first) << " + "
+        << var(instance.conflicts[e].second) << " <= 1\n";
   out << "Bounds\n";
   for (ColumnIndex j : index_range<ColumnIndex>(instance.num_columns())) {
     if (instance.is_fixed(j)) {

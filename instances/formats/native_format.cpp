@@ -27,18 +27,20 @@ void read_coverage(TextReader& reader, Instance& instance, std::int64_t num_nonz
   for (std::int32_t i = 0; i < m; ++i) {
     const std::int64_t count = reader.integer_in("row length", 0, n);
     if (static_cast<std::int64_t>(columns.size()) + count > num_nonzeros)
-      reader.fail("more nonzeros than the header's 'nonzeros " + std::to_string(num_nonzeros) + "'");
+      reader.fail("more nonzeros than the header's 'nonzeros " + std::to_string(num_nonzeros) +
+                  "'");
     const std::size_t begin = columns.size();
     for (std::int64_t k = 0; k < count; ++k)
       columns.emplace_back(static_cast<std::int32_t>(reader.integer_in("column index", 0, n - 1)));
     std::sort(columns.begin() + static_cast<std::ptrdiff_t>(begin), columns.end());
-    if (std::adjacent_find(columns.begin() + static_cast<std::ptrdiff_t>(begin), columns.end()) != columns.end())
+    if (std::adjacent_find(columns.begin() + static_cast<std::ptrdiff_t>(begin), columns.end()) !=
+        columns.end())
       reader.fail("row " + std::to_string(i) + " lists a column twice");
     row_start.push_back(static_cast<std::int64_t>(columns.size()));
   }
   if (static_cast<std::int64_t>(columns.size()) != num_nonzeros)
-    reader.fail("the rows hold " + std::to_string(columns.size()) + " nonzeros but the header says " +
-                std::to_string(num_nonzeros));
+    reader.fail("the rows hold " + std::to_string(columns.size()) +
+                " nonzeros but the header says " + std::to_string(num_nonzeros));
   instance.matrix = CoverageMatrix::from_csr(n, std::move(row_start), std::move(columns));
 }
 
@@ -49,8 +51,8 @@ Instance read_native_instance(TextReader& reader) {
   reader.keyword(kNativeMagic);
   const std::int64_t version = reader.integer("format version");
   if (version != kNativeFormatVersion)
-    reader.fail("unsupported format version " + std::to_string(version) + " (this osvp reads version " +
-                std::to_string(kNativeFormatVersion) + ")");
+    reader.fail("unsupported format version " + std::to_string(version) +
+                " (this osvp reads version " + std::to_string(kNativeFormatVersion) + ")");
 
   Instance instance;
   reader.skip_comments();
@@ -69,7 +71,8 @@ Instance read_native_instance(TextReader& reader) {
 
   instance.cost.assign(static_cast<std::size_t>(n), 1.0);
   instance.demand.assign(static_cast<std::size_t>(m), 1);
-  instance.matrix = CoverageMatrix::from_csr(n, std::vector<std::int64_t>(static_cast<std::size_t>(m) + 1, 0), {});
+  instance.matrix = CoverageMatrix::from_csr(
+      n, std::vector<std::int64_t>(static_cast<std::size_t>(m) + 1, 0), {});
 
   std::set<std::string> seen;
   bool have_coverage = false;
@@ -101,7 +104,8 @@ Instance read_native_instance(TextReader& reader) {
     } else if (section == "fixed") {
       const std::int64_t k = reader.integer_in("number of fixed columns", 0, n);
       for (std::int64_t e = 0; e < k; ++e)
-        instance.fixed_columns.emplace_back(static_cast<std::int32_t>(reader.integer_in("fixed column", 0, n - 1)));
+        instance.fixed_columns.emplace_back(
+            static_cast<std::int32_t>(reader.integer_in("fixed column", 0, n - 1)));
     } else if (section == "conflicts") {
       const std::int64_t k = read_count(reader, "conflicts", 4);
       instance.conflicts.reserve(static_cast<std::size_t>(k));
@@ -113,7 +117,8 @@ Instance read_native_instance(TextReader& reader) {
       }
     } else if (section == "view_positions") {
       instance.view_positions.reserve(static_cast<std::size_t>(n));
-      for (std::int32_t j = 0; j < n; ++j) instance.view_positions.push_back(read_point(reader, "view position"));
+      for (std::int32_t j = 0; j < n; ++j)
+        instance.view_positions.push_back(read_point(reader, "view position"));
     } else if (section == "view_orientations") {
       instance.view_orientations.reserve(static_cast<std::size_t>(n));
       for (std::int32_t j = 0; j < n; ++j) {
@@ -123,7 +128,8 @@ Instance read_native_instance(TextReader& reader) {
       }
     } else if (section == "element_positions") {
       instance.element_positions.reserve(static_cast<std::size_t>(m));
-      for (std::int32_t i = 0; i < m; ++i) instance.element_positions.push_back(read_point(reader, "element position"));
+      for (std::int32_t i = 0; i < m; ++i)
+        instance.element_positions.push_back(read_point(reader, "element position"));
     } else if (section == "coverage") {
       read_coverage(reader, instance, nnz);
       have_coverage = true;
@@ -156,9 +162,11 @@ void write_native_instance(const Instance& instance, std::ostream& out) {
   if (!instance.is_unicost()) {
     out << "costs\n";
     for (ColumnIndex j : index_range<ColumnIndex>(n))
-      out << format_double(instance.cost[j]) << ((j.value() + 1) % 16 == 0 || j.value() + 1 == n ? '\n' : ' ');
+      out << format_double(instance.cost[j])
+          << ((j.value() + 1) % 16 == 0 || j.value() + 1 == n ? '\n' : ' ');
   }
-  if (std::any_of(instance.demand.begin(), instance.demand.end(), [](std::int32_t d) { return d != 1; })) {
+  if (std::any_of(instance.demand.begin(), instance.demand.end(),
+                  [](std::int32_t d) { return d != 1; })) {
     out << "demands\n";
     for (RowIndex i : index_range<RowIndex>(m))
       out << instance.demand[i] << ((i.value() + 1) % 32 == 0 || i.value() + 1 == m ? '\n' : ' ');
@@ -166,24 +174,27 @@ void write_native_instance(const Instance& instance, std::ostream& out) {
   if (!instance.fixed_columns.empty()) {
     out << "fixed " << instance.fixed_columns.size() << '\n';
     for (std::size_t k = 0; k < instance.fixed_columns.size(); ++k)
-      out << instance.fixed_columns[k].value() << (k + 1 == instance.fixed_columns.size() ? '\n' : ' ');
+      out << instance.fixed_columns[k].value()
+          << (k + 1 == instance.fixed_columns.size() ? '\n' : ' ');
   }
   if (!instance.conflicts.empty()) {
     out << "conflicts " << instance.conflicts.size() << '\n';
-    for (const auto& p : instance.conflicts) out << p.first.value() << ' ' << p.second.value() << '\n';
+    for (const auto& p : instance.conflicts)
+      out << p.first.value() << ' ' << p.second.value() << '\n';
   }
   auto write_points = [&](const char* section, const std::vector<Eigen::Vector3d>& points) {
     if (points.empty()) return;
     out << section << '\n';
     for (const auto& p : points)
-      out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z()) << '\n';
+      out << format_double(p.x()) << ' ' << format_double(p.y()) << ' ' << format_double(p.z())
+          << '\n';
   };
   write_points("view_positions", instance.view_positions);
   if (!instance.view_orientations.empty()) {
     out << "view_orientations\n";
     for (const auto& q : instance.view_orientations)
-      out << format_double(q.w()) << ' ' << format_double(q.x()) << ' ' << format_double(q.y()) << ' '
-          << format_double(q.z()) << '\n';
+      out << format_double(q.w()) << ' ' << format_double(q.x()) << ' ' << format_double(q.y())
+          << ' ' << format_double(q.z()) << '\n';
   }
   write_points("element_positions", instance.element_positions);
   out << "coverage\n";

@@ -14,18 +14,20 @@ std::string instance_name_from(const TextReader& reader) {
   const auto slash = name.find_last_of('/');
   if (slash != std::string::npos) name = name.substr(slash + 1);
   const auto dot = name.find_last_of('.');
-  if (dot != std::string::npos && dot > 0 && name.substr(0, dot) != "data") name = name.substr(0, dot);
+  if (dot != std::string::npos && dot > 0 && name.substr(0, dot) != "data")
+    name = name.substr(0, dot);
   return name;
 }
 
 // Sorts the indices in [begin, end) and fails on a repeated one.
 template <class Index>
-void sort_unique_or_fail(TextReader& reader, std::vector<Index>& v, std::size_t begin, const char* what,
-                         std::int64_t line) {
+void sort_unique_or_fail(TextReader& reader, std::vector<Index>& v, std::size_t begin,
+                         const char* what, std::int64_t line) {
   std::sort(v.begin() + static_cast<std::ptrdiff_t>(begin), v.end());
   auto dup = std::adjacent_find(v.begin() + static_cast<std::ptrdiff_t>(begin), v.end());
   if (dup != v.end())
-    throw InputError(reader.name(), line, std::string(what) + " " + std::to_string(dup->value() + 1) + " listed twice");
+    throw InputError(reader.name(), line,
+                     std::string(what) + " " + std::to_string(dup->value() + 1) + " listed twice");
 }
 
 Instance finish(TextReader& reader, Instance instance) {
@@ -91,7 +93,8 @@ Instance read_orlib_rail(TextReader& reader) {
   }
   for (std::int32_t i = 0; i < m; ++i)
     if (rows[static_cast<std::size_t>(i)].empty())
-      throw InputError(reader.name(), 0, "row " + std::to_string(i + 1) + " is covered by no column");
+      throw InputError(reader.name(), 0,
+                       "row " + std::to_string(i + 1) + " is covered by no column");
   instance.matrix = CoverageMatrix::from_rows(n, rows);
   instance.demand.assign(static_cast<std::size_t>(m), 1);
   instance.set_provenance("source_format", "orlib-rail");
@@ -101,7 +104,8 @@ Instance read_orlib_rail(TextReader& reader) {
 Instance read_steiner(TextReader& reader) {
   const auto n = static_cast<std::int32_t>(read_count(reader, "columns", 0, kMaxColumns));
   const auto m = static_cast<std::int32_t>(read_count(reader, "rows", 6));
-  if (n > 3 * static_cast<std::int64_t>(m) + 3) reader.fail("more columns than the triples can use");
+  if (n > 3 * static_cast<std::int64_t>(m) + 3)
+    reader.fail("more columns than the triples can use");
   Instance instance;
   instance.name = "stn" + std::to_string(n);
   std::vector<std::int64_t> row_start{0};
@@ -127,16 +131,19 @@ Instance read_steiner(TextReader& reader) {
 
 void write_orlib_rows(const Instance& instance, std::ostream& out) {
   auto not_representable = [&](const std::string& why) {
-    throw InputError("instance " + instance.name + " is not representable in OR-Library row format: " +
-                     why + " (write .osvp, .mps or .lp instead)");
+    throw InputError("instance " + instance.name +
+                     " is not representable in OR-Library row format: " + why +
+                     " (write .osvp, .mps or .lp instead)");
   };
   if (!instance.fixed_columns.empty()) not_representable("it has fixed columns");
   if (!instance.conflicts.empty()) not_representable("it has conflicts");
   for (RowIndex i : index_range<RowIndex>(instance.num_rows()))
     if (instance.demand[i] != 1)
-      not_representable("row " + std::to_string(i.value()) + " demands " + std::to_string(instance.demand[i]));
+      not_representable("row " + std::to_string(i.value()) + " demands " +
+                        std::to_string(instance.demand[i]));
   for (RowIndex i : index_range<RowIndex>(instance.num_rows()))
-    if (instance.matrix.row_size(i) == 0) not_representable("row " + std::to_string(i.value()) + " is empty");
+    if (instance.matrix.row_size(i) == 0)
+      not_representable("row " + std::to_string(i.value()) + " is empty");
   out << ' ' << instance.num_rows() << ' ' << instance.num_columns() << " \n";
   int on_line = 0;
   auto item = [&](const std::string& s) {

@@ -1,7 +1,7 @@
 #include "instances/visibility/instance_builder.hpp"
-#include "instances/base/number_format.hpp"
-#include "instances/base/atomic_file.hpp"
 #include <cstdlib>
+#include "instances/base/atomic_file.hpp"
+#include "instances/base/number_format.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -76,9 +76,12 @@ namespace {
 
 // Where solved view sets are kept: $OSVP_CACHE, else $XDG_CACHE_HOME/osvp, else ~/.cache/osvp.
 std::string view_cache_directory() {
-  if (const char* c = std::getenv("OSVP_CACHE"); c != nullptr && *c != 0) return std::string(c) + "/views";
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != 0) return std::string(x) + "/osvp/views";
-  if (const char* h = std::getenv("HOME"); h != nullptr && *h != 0) return std::string(h) + "/.cache/osvp/views";
+  if (const char* c = std::getenv("OSVP_CACHE"); c != nullptr && *c != 0)
+    return std::string(c) + "/views";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x != 0)
+    return std::string(x) + "/osvp/views";
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != 0)
+    return std::string(h) + "/.cache/osvp/views";
   return "";
 }
 
@@ -88,9 +91,9 @@ std::vector<Eigen::Vector3d> cached_tammes_directions(int n, const TammesOptions
   // The solver is deterministic, so a cached result is bit-identical to a fresh one; the key
   // holds every option, and the directions are stored in round-trip precision.
   const std::string dir = view_cache_directory();
-  const std::string key = "tammes-" + std::to_string(n) + "-r" + std::to_string(tammes.rounds) + "-e" +
-                          std::to_string(tammes.evaluations_per_round) + "-s" + std::to_string(tammes.starts) +
-                          "-v1.txt";
+  const std::string key = "tammes-" + std::to_string(n) + "-r" + std::to_string(tammes.rounds) +
+                          "-e" + std::to_string(tammes.evaluations_per_round) + "-s" +
+                          std::to_string(tammes.starts) + "-v1.txt";
   if (!dir.empty()) {
     const std::string path = dir + "/" + key;
     std::error_code ec;
@@ -110,7 +113,8 @@ std::vector<Eigen::Vector3d> cached_tammes_directions(int n, const TammesOptions
     if (!ec) {
       std::string text;
       for (const auto& d : directions)
-        text += format_double(d.x()) + " " + format_double(d.y()) + " " + format_double(d.z()) + "\n";
+        text +=
+            format_double(d.x()) + " " + format_double(d.y()) + " " + format_double(d.z()) + "\n";
       try {
         write_file_atomically(dir + "/" + key, text);
       } catch (const InputError&) {
@@ -171,9 +175,9 @@ BuiltInstance build_visibility_instance(const InstanceBuildOptions& options) {
   source.mesh_rotation = options.mesh_rotation;
   source.grid = options.grid;
   source.visibility_method = visibility_method_name(options.method);
-  out.instance = make_visibility_instance(options.name.empty() ? instance_name_for(options.mesh) : options.name,
-                                          out.voxels, out.views,
-                                          poses, visibility, options.visibility, source);
+  out.instance = make_visibility_instance(
+      options.name.empty() ? instance_name_for(options.mesh) : options.name, out.voxels, out.views,
+      poses, visibility, options.visibility, source);
   clock.done("instance");
   return out;
 }

@@ -19,7 +19,7 @@ namespace osvp {
 enum class VisibilityMethod { kFast, kReference };
 
 struct InstanceBuildOptions {
-  std::string mesh;           // a mesh file, or builtin:NAME
+  std::string mesh;  // a mesh file, or builtin:NAME
   // A mesh in memory (e.g. a degraded prior) used instead of loading `mesh`, which then only
   // labels it in the provenance; `name` overrides the instance name derived from `mesh`.
   std::shared_ptr<const TriangleMesh> mesh_data;

@@ -19,7 +19,8 @@ Provenance provenance_of(const SurfaceVoxels& voxels, const ViewSpace& views,
   if (!source.mesh_rotation.isIdentity(0)) {
     std::string r;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r += (r.empty() ? "" : " ") + format_double(source.mesh_rotation(i, j));
+      for (int j = 0; j < 3; ++j)
+        r += (r.empty() ? "" : " ") + format_double(source.mesh_rotation(i, j));
     p.emplace_back("mesh_rotation", r + " (row-major, applied before normalization)");
   }
   p.emplace_back("normalization_centre", vector_text(source.centre));

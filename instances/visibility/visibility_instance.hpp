@@ -27,7 +27,7 @@ struct VisibilitySource {
   std::string mesh_digest;                           // e.g. "sha256:..." or "bytes:N"; may be empty
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // normalization, in mesh units
   double scale = 1;
-  double object_radius_m = 0.1;  // metres per object unit
+  double object_radius_m = 0.1;                                 // metres per object unit
   Eigen::Matrix3d mesh_rotation = Eigen::Matrix3d::Identity();  // applied before normalization
   int grid = 50;
   std::string voxelization = "exact-overlap";

@@ -28,8 +28,8 @@ struct VisibilityOptions {
 using Float3 = std::array<float, 3>;
 
 struct ViewRays {
-  Float3 origin{};                   // snapped view position
-  std::vector<Float3> directions;    // not normalized (castRay normalizes)
+  Float3 origin{};                 // snapped view position
+  std::vector<Float3> directions;  // not normalized (castRay normalizes)
 };
 
 // OctoMap's cell centre of a point, as castRay's origin: float(keyToCoord(coordToKey(p))).

@@ -9,8 +9,8 @@
 
 namespace osvp {
 
-void SparseLp::add_row(std::span<const std::int32_t> columns, std::span<const double> values, double lower,
-                       double upper) {
+void SparseLp::add_row(std::span<const std::int32_t> columns, std::span<const double> values,
+                       double lower, double upper) {
   row_columns.insert(row_columns.end(), columns.begin(), columns.end());
   row_values.insert(row_values.end(), values.begin(), values.end());
   row_start.push_back(static_cast<std::int64_t>(row_columns.size()));
@@ -128,12 +128,15 @@ bool DualSimplex::refactor(bool exact_weights) {
   const auto k = basic_columns_.size();
   since_refactor_ = 0;
   if (k > 0) {
-    Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k));
+    Eigen::MatrixXd kernel =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k));
     for (std::size_t r = 0; r < k; ++r) {
       const auto i = static_cast<std::size_t>(tight_rows_[r]);
       for (std::int64_t e = row_start_[i]; e < row_start_[i + 1]; ++e) {
-        const std::int32_t c = column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
-        if (c >= 0) kernel(static_cast<Eigen::Index>(r), c) = row_vals_[static_cast<std::size_t>(e)];
+        const std::int32_t c =
+            column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+        if (c >= 0)
+          kernel(static_cast<Eigen::Index>(r), c) = row_vals_[static_cast<std::size_t>(e)];
       }
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(kernel);
@@ -141,7 +144,8 @@ bool DualSimplex::refactor(bool exact_weights) {
     const Eigen::MatrixXd inverse = lu.inverse();
     if (!inverse.allFinite()) return false;
     for (std::size_t c = 0; c < k; ++c)
-      for (std::size_t r = 0; r < k; ++r) kinv_[c * cap_ + r] = inverse(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(r));
+      for (std::size_t r = 0; r < k; ++r)
+        kinv_[c * cap_ + r] = inverse(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(r));
   }
   compute_primal();
   compute_duals();
@@ -173,8 +177,10 @@ void DualSimplex::compute_primal() {
   for (std::int32_t i = 0; i < m_; ++i) {
     if (row_slot_[static_cast<std::size_t>(i)] >= 0) continue;
     double s = 0;
-    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
-      s += row_vals_[static_cast<std::size_t>(e)] * x_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)];
+         e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
+      s += row_vals_[static_cast<std::size_t>(e)] *
+           x_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
     x_[static_cast<std::size_t>(n_ + i)] = s;
   }
 }
@@ -184,7 +190,8 @@ void DualSimplex::compute_duals() {
   std::fill(y_.begin(), y_.end(), 0.0);
   for (std::size_t r = 0; r < k; ++r) {
     double s = 0;
-    for (std::size_t c = 0; c < k; ++c) s += cost_[static_cast<std::size_t>(basic_columns_[c])] * kinv_[c * cap_ + r];
+    for (std::size_t c = 0; c < k; ++c)
+      s += cost_[static_cast<std::size_t>(basic_columns_[c])] * kinv_[c * cap_ + r];
     y_[static_cast<std::size_t>(tight_rows_[r])] = s;
   }
   for (std::int32_t j = 0; j < n_; ++j) {
@@ -195,7 +202,8 @@ void DualSimplex::compute_duals() {
     }
     double s = cost_[u];
     for (std::int64_t e = col_start_[u]; e < col_start_[u + 1]; ++e)
-      s -= y_[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] * col_vals_[static_cast<std::size_t>(e)];
+      s -= y_[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] *
+           col_vals_[static_cast<std::size_t>(e)];
     d_[u] = s;
   }
   for (std::int32_t i = 0; i < m_; ++i) {
@@ -216,8 +224,10 @@ void DualSimplex::compute_dse_weights() {
     if (row_slot_[static_cast<std::size_t>(i)] >= 0) continue;
     std::fill(w.begin(), w.end(), 0.0);
     bool any = false;
-    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)]; e < row_start_[static_cast<std::size_t>(i) + 1]; ++e) {
-      const std::int32_t c = column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)];
+         e < row_start_[static_cast<std::size_t>(i) + 1]; ++e) {
+      const std::int32_t c =
+          column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
       if (c < 0) continue;
       any = true;
       const double g = row_vals_[static_cast<std::size_t>(e)];
@@ -290,8 +300,10 @@ void DualSimplex::compute_pivot_row(std::int32_t leaving) {
   } else {
     const std::int32_t i0 = row_of_logical(leaving);
     rho_extra_row_ = i0;
-    for (std::int64_t e = row_start_[static_cast<std::size_t>(i0)]; e < row_start_[static_cast<std::size_t>(i0) + 1]; ++e) {
-      const std::int32_t c = column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+    for (std::int64_t e = row_start_[static_cast<std::size_t>(i0)];
+         e < row_start_[static_cast<std::size_t>(i0) + 1]; ++e) {
+      const std::int32_t c =
+          column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
       if (c < 0) continue;
       const double g = row_vals_[static_cast<std::size_t>(e)];
       const double* row = &kinv_[static_cast<std::size_t>(c) * cap_];
@@ -347,13 +359,15 @@ void DualSimplex::ftran_rows(const std::vector<double>& b, std::vector<double>& 
   }
   for (std::size_t c = 0; c < k; ++c) out[static_cast<std::size_t>(basic_columns_[c])] = ws[c];
   for (std::int32_t i = 0; i < m_; ++i)
-    if (row_slot_[static_cast<std::size_t>(i)] < 0) out[static_cast<std::size_t>(n_ + i)] = -b[static_cast<std::size_t>(i)];
+    if (row_slot_[static_cast<std::size_t>(i)] < 0)
+      out[static_cast<std::size_t>(n_ + i)] = -b[static_cast<std::size_t>(i)];
   for (std::size_t c = 0; c < k; ++c) {
     if (ws[c] == 0.0) continue;
     const auto j = static_cast<std::size_t>(basic_columns_[c]);
     for (std::int64_t e = col_start_[j]; e < col_start_[j + 1]; ++e) {
       const auto i = static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)]);
-      if (row_slot_[i] < 0) out[static_cast<std::size_t>(n_) + i] += col_vals_[static_cast<std::size_t>(e)] * ws[c];
+      if (row_slot_[i] < 0)
+        out[static_cast<std::size_t>(n_) + i] += col_vals_[static_cast<std::size_t>(e)] * ws[c];
     }
   }
 }
@@ -363,9 +377,11 @@ void DualSimplex::ftran_column(std::int32_t entering) {
   if (is_structural(entering)) {
     const auto j = static_cast<std::size_t>(entering);
     for (std::int64_t e = col_start_[j]; e < col_start_[j + 1]; ++e)
-      b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] = col_vals_[static_cast<std::size_t>(e)];
+      b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] =
+          col_vals_[static_cast<std::size_t>(e)];
     ftran_rows(b, column_);
-    for (std::int64_t e = col_start_[j]; e < col_start_[j + 1]; ++e) b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] = 0.0;
+    for (std::int64_t e = col_start_[j]; e < col_start_[j + 1]; ++e)
+      b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] = 0.0;
   } else {
     b[static_cast<std::size_t>(row_of_logical(entering))] = -1.0;
     ftran_rows(b, column_);
@@ -385,14 +401,16 @@ void DualSimplex::apply_bound_flips(const std::vector<std::int32_t>& flipped) {
     const double delta = x_[u] - old;
     if (is_structural(v)) {
       for (std::int64_t e = col_start_[u]; e < col_start_[u + 1]; ++e)
-        b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] += col_vals_[static_cast<std::size_t>(e)] * delta;
+        b[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] +=
+            col_vals_[static_cast<std::size_t>(e)] * delta;
     } else {
       b[static_cast<std::size_t>(row_of_logical(v))] -= delta;
     }
   }
   std::vector<double>& change = work_variables_;
   ftran_rows(b, change);
-  for (std::int32_t c : basic_columns_) x_[static_cast<std::size_t>(c)] -= change[static_cast<std::size_t>(c)];
+  for (std::int32_t c : basic_columns_)
+    x_[static_cast<std::size_t>(c)] -= change[static_cast<std::size_t>(c)];
   for (std::int32_t i = 0; i < m_; ++i)
     if (row_slot_[static_cast<std::size_t>(i)] < 0)
       x_[static_cast<std::size_t>(n_ + i)] -= change[static_cast<std::size_t>(n_ + i)];
@@ -406,11 +424,15 @@ void DualSimplex::kernel_grow(std::int32_t row, std::int32_t column) {
   for (std::size_t c = 0; c < k; ++c) u[c] = column_[static_cast<std::size_t>(basic_columns_[c])];
   for (std::size_t r = 0; r < k; ++r) v[r] = rho_[r];
   double delta = 0;
-  for (std::int64_t e = row_start_[static_cast<std::size_t>(row)]; e < row_start_[static_cast<std::size_t>(row) + 1]; ++e)
-    if (row_cols_[static_cast<std::size_t>(e)] == column) delta = row_vals_[static_cast<std::size_t>(e)];
+  for (std::int64_t e = row_start_[static_cast<std::size_t>(row)];
+       e < row_start_[static_cast<std::size_t>(row) + 1]; ++e)
+    if (row_cols_[static_cast<std::size_t>(e)] == column)
+      delta = row_vals_[static_cast<std::size_t>(e)];
   double cu = 0;
-  for (std::int64_t e = row_start_[static_cast<std::size_t>(row)]; e < row_start_[static_cast<std::size_t>(row) + 1]; ++e) {
-    const std::int32_t c = column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+  for (std::int64_t e = row_start_[static_cast<std::size_t>(row)];
+       e < row_start_[static_cast<std::size_t>(row) + 1]; ++e) {
+    const std::int32_t c =
+        column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
     if (c >= 0) cu += row_vals_[static_cast<std::size_t>(e)] * u[static_cast<std::size_t>(c)];
   }
   const double s = delta - cu;
@@ -530,13 +552,16 @@ double DualSimplex::lagrangian_value(const std::vector<double>& y, bool costs) c
     const auto u = static_cast<std::size_t>(j);
     double dj = costs ? true_cost_[u] : 0.0;
     for (std::int64_t e = col_start_[u]; e < col_start_[u + 1]; ++e)
-      dj -= proj[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] * col_vals_[static_cast<std::size_t>(e)];
+      dj -= proj[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] *
+            col_vals_[static_cast<std::size_t>(e)];
     value += std::min(lower_[u] * dj, upper_[u] * dj);
   }
   return value;
 }
 
-double DualSimplex::safe_lower_bound() const { return lagrangian_value(y_, true); }
+double DualSimplex::safe_lower_bound() const {
+  return lagrangian_value(y_, true);
+}
 
 std::vector<double> DualSimplex::row_duals() const {
   std::vector<double> y(y_);
@@ -555,7 +580,8 @@ std::vector<double> DualSimplex::safe_reduced_costs() const {
     const auto u = static_cast<std::size_t>(j);
     double dj = true_cost_[u];
     for (std::int64_t e = col_start_[u]; e < col_start_[u + 1]; ++e)
-      dj -= y[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] * col_vals_[static_cast<std::size_t>(e)];
+      dj -= y[static_cast<std::size_t>(col_rows_[static_cast<std::size_t>(e)])] *
+            col_vals_[static_cast<std::size_t>(e)];
     d[u] = dj;
   }
   return d;
@@ -565,7 +591,8 @@ bool DualSimplex::ray_proves_infeasibility(double sign) const {
   // The dual moves along w = -sign * rho_full without bound; infeasibility is proved when the
   // cost-free Lagrangian value of w is positive by a clear margin.
   std::vector<double> w(static_cast<std::size_t>(m_), 0.0);
-  for (std::size_t r = 0; r < basic_columns_.size(); ++r) w[static_cast<std::size_t>(tight_rows_[r])] = -sign * rho_[r];
+  for (std::size_t r = 0; r < basic_columns_.size(); ++r)
+    w[static_cast<std::size_t>(tight_rows_[r])] = -sign * rho_[r];
   if (rho_extra_row_ >= 0) w[static_cast<std::size_t>(rho_extra_row_)] = sign;
   double scale = 0;
   for (double v : w) scale += std::abs(v);
@@ -575,7 +602,8 @@ bool DualSimplex::ray_proves_infeasibility(double sign) const {
 
 double DualSimplex::primal_objective() const {
   double s = 0;
-  for (std::int32_t j = 0; j < n_; ++j) s += true_cost_[static_cast<std::size_t>(j)] * x_[static_cast<std::size_t>(j)];
+  for (std::int32_t j = 0; j < n_; ++j)
+    s += true_cost_[static_cast<std::size_t>(j)] * x_[static_cast<std::size_t>(j)];
   return s;
 }
 
@@ -602,8 +630,10 @@ LpStatus DualSimplex::solve(const LpSolveLimits& limits) {
   bool confirmed = false;
   for (;;) {
     if (iterations >= limits.max_iterations) return LpStatus::kIterationLimit;
-    if ((iterations & 15) == 15 && limits.deadline != nullptr && limits.deadline->expired()) return LpStatus::kTimeLimit;
-    if (std::isfinite(limits.cutoff) && (iterations & 7) == 7 && safe_lower_bound() >= limits.cutoff)
+    if ((iterations & 15) == 15 && limits.deadline != nullptr && limits.deadline->expired())
+      return LpStatus::kTimeLimit;
+    if (std::isfinite(limits.cutoff) && (iterations & 7) == 7 &&
+        safe_lower_bound() >= limits.cutoff)
       return LpStatus::kCutoff;
     double infeasibility = 0;
     const std::int32_t p = choose_leaving(infeasibility);
@@ -635,14 +665,17 @@ LpStatus DualSimplex::solve(const LpSolveLimits& limits) {
       }
     }
     // Breakpoints are consumed in increasing ratio; a heap avoids sorting all of them.
-    auto later = [](const Candidate& a, const Candidate& b) { return a.ratio != b.ratio ? a.ratio > b.ratio : a.v > b.v; };
+    auto later = [](const Candidate& a, const Candidate& b) {
+      return a.ratio != b.ratio ? a.ratio > b.ratio : a.v > b.v;
+    };
     std::make_heap(candidates.begin(), candidates.end(), later);
     std::size_t heap_end = candidates.size();
     sorted.clear();
     auto have = [&](std::size_t position) {  // sorted[0..position] exist
       while (sorted.size() <= position) {
         if (heap_end == 0) return false;
-        std::pop_heap(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(heap_end), later);
+        std::pop_heap(candidates.begin(),
+                      candidates.begin() + static_cast<std::ptrdiff_t>(heap_end), later);
         --heap_end;
         sorted.push_back(candidates[heap_end]);
       }
@@ -703,7 +736,8 @@ LpStatus DualSimplex::solve(const LpSolveLimits& limits) {
     const double theta_d = s * step;
     for (std::size_t u = 0; u < alpha_.size(); ++u)
       if (status_[u] != kBasic) d_[u] += theta_d * alpha_[u];
-    for (std::size_t r = 0; r < basic_columns_.size(); ++r) y_[static_cast<std::size_t>(tight_rows_[r])] -= theta_d * rho_[r];
+    for (std::size_t r = 0; r < basic_columns_.size(); ++r)
+      y_[static_cast<std::size_t>(tight_rows_[r])] -= theta_d * rho_[r];
     if (rho_extra_row_ >= 0) y_[static_cast<std::size_t>(rho_extra_row_)] += theta_d;
     // DSE: tau = B^{-1} rho_full (before the basis changes).
     std::fill(rho_rows.begin(), rho_rows.end(), 0.0);
@@ -727,7 +761,8 @@ LpStatus DualSimplex::solve(const LpSolveLimits& limits) {
       if (f == 0.0) return;
       x_[u] -= theta_p * f;
       const double ratio = f / fp;
-      weight_[u] = std::max(weight_[u] - 2.0 * ratio * tau[u] + ratio * ratio * rho_norm, 1e-6 + ratio * ratio);
+      weight_[u] = std::max(weight_[u] - 2.0 * ratio * tau[u] + ratio * ratio * rho_norm,
+                            1e-6 + ratio * ratio);
     };
     for (std::int32_t b : basic_columns_) update_basic(b);
     for (std::int32_t i = 0; i < m_; ++i)

@@ -41,20 +41,30 @@ inline constexpr double kLpInfinity = std::numeric_limits<double>::infinity();
 // A sparse LP in row form; the simplex also builds the column form.
 struct SparseLp {
   std::int32_t num_columns = 0;
-  std::vector<double> cost;            // per column
-  std::vector<double> column_lower;    // finite
-  std::vector<double> column_upper;    // finite
+  std::vector<double> cost;          // per column
+  std::vector<double> column_lower;  // finite
+  std::vector<double> column_upper;  // finite
   std::vector<std::int64_t> row_start{0};
   std::vector<std::int32_t> row_columns;
   std::vector<double> row_values;
-  std::vector<double> row_lower;       // may be -inf
-  std::vector<double> row_upper;       // may be +inf (not both infinite)
+  std::vector<double> row_lower;  // may be -inf
+  std::vector<double> row_upper;  // may be +inf (not both infinite)
 
-  [[nodiscard]] std::int32_t num_rows() const { return static_cast<std::int32_t>(row_lower.size()); }
-  void add_row(std::span<const std::int32_t> columns, std::span<const double> values, double lower, double upper);
+  [[nodiscard]] std::int32_t num_rows() const {
+    return static_cast<std::int32_t>(row_lower.size());
+  }
+  void add_row(std::span<const std::int32_t> columns, std::span<const double> values, double lower,
+               double upper);
 };
 
-enum class LpStatus { kOptimal, kInfeasible, kCutoff, kIterationLimit, kTimeLimit, kNumericalTrouble };
+enum class LpStatus {
+  kOptimal,
+  kInfeasible,
+  kCutoff,
+  kIterationLimit,
+  kTimeLimit,
+  kNumericalTrouble
+};
 const char* lp_status_name(LpStatus status);
 
 struct LpSolveLimits {
@@ -72,13 +82,19 @@ class DualSimplex {
 
   // Bound changes keep the basis; the next solve() re-optimizes from it.
   void set_column_bounds(std::int32_t j, double lower, double upper);
-  [[nodiscard]] double column_lower(std::int32_t j) const { return lower_[static_cast<std::size_t>(j)]; }
-  [[nodiscard]] double column_upper(std::int32_t j) const { return upper_[static_cast<std::size_t>(j)]; }
+  [[nodiscard]] double column_lower(std::int32_t j) const {
+    return lower_[static_cast<std::size_t>(j)];
+  }
+  [[nodiscard]] double column_upper(std::int32_t j) const {
+    return upper_[static_cast<std::size_t>(j)];
+  }
 
   LpStatus solve(const LpSolveLimits& limits = {});
 
   // Primal values of the structurals (meaningful after kOptimal).
-  [[nodiscard]] std::span<const double> x() const { return {x_.data(), static_cast<std::size_t>(n_)}; }
+  [[nodiscard]] std::span<const double> x() const {
+    return {x_.data(), static_cast<std::size_t>(n_)};
+  }
   // Objective c^T x with the true costs at the current basic solution.
   [[nodiscard]] double primal_objective() const;
   // Valid lower bound on min c^T x over the current bounds, from the current duals (see header).
@@ -89,7 +105,9 @@ class DualSimplex {
   [[nodiscard]] std::vector<double> row_duals() const;  // y, projected to valid signs
 
   [[nodiscard]] std::int64_t iterations() const { return total_iterations_; }
-  [[nodiscard]] std::int32_t kernel_size() const { return static_cast<std::int32_t>(basic_columns_.size()); }
+  [[nodiscard]] std::int32_t kernel_size() const {
+    return static_cast<std::int32_t>(basic_columns_.size());
+  }
 
   // Snapshot of the basis, values and duals, to explore a branch and come back (strong branching).
   struct Snapshot;
@@ -120,8 +138,12 @@ class DualSimplex {
   void kernel_replace_row(std::int32_t old_row, std::int32_t new_row);
   bool ray_proves_infeasibility(double sign) const;
   double lagrangian_value(const std::vector<double>& y, bool costs) const;
-  double& kinv(std::int32_t c, std::int32_t r) { return kinv_[static_cast<std::size_t>(c) * cap_ + static_cast<std::size_t>(r)]; }
-  double kinv(std::int32_t c, std::int32_t r) const { return kinv_[static_cast<std::size_t>(c) * cap_ + static_cast<std::size_t>(r)]; }
+  double& kinv(std::int32_t c, std::int32_t r) {
+    return kinv_[static_cast<std::size_t>(c) * cap_ + static_cast<std::size_t>(r)];
+  }
+  double kinv(std::int32_t c, std::int32_t r) const {
+    return kinv_[static_cast<std::size_t>(c) * cap_ + static_cast<std::size_t>(r)];
+  }
 
   std::int32_t n_ = 0;
   std::int32_t m_ = 0;
@@ -139,11 +161,12 @@ class DualSimplex {
   std::vector<double> kinv_;
   std::vector<double> y_;  // row duals (nonzero only on tight rows)
   // Work vectors of the current pivot.
-  std::vector<double> rho_;         // per row slot
+  std::vector<double> rho_;          // per row slot
   std::int32_t rho_extra_row_ = -1;  // the leaving logical's row, coefficient -1
-  std::vector<double> alpha_;       // pivot row over all variables (only nonbasic valid)
-  std::vector<double> column_;      // B^{-1} a_q over all variables (only basic valid)
-  std::vector<double> work_rows_, work_flips_, work_rho_rows_, work_variables_, work_tau_, work_kernel_;
+  std::vector<double> alpha_;        // pivot row over all variables (only nonbasic valid)
+  std::vector<double> column_;       // B^{-1} a_q over all variables (only basic valid)
+  std::vector<double> work_rows_, work_flips_, work_rho_rows_, work_variables_, work_tau_,
+      work_kernel_;
   std::vector<std::pair<std::int32_t, double>> support_;
   std::int64_t total_iterations_ = 0;
   std::int32_t since_refactor_ = 0;
