@@ -76,12 +76,7 @@ class WeightedSearch : SearchRun {
 
  private:
   void begin(std::span<const ColumnIndex> start) {
-    state_.assign(start);
-    const GreedyResult greedy = complete_greedily(state_);
-    flips_ += static_cast<std::int64_t>(state_.num_selected());
-    if (!greedy.feasible) message_ = greedy.message;
-    if (state_.is_feasible()) record_best();
-    start_cost_ = best_cost_;
+    start_from(start);
     for (ColumnIndex j : state_.selection())
       if (!fixed_[j]) removals_.insert_or_update(j, removal_key(j));
     state_.clear_removal_changes();

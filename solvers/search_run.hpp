@@ -11,12 +11,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "instances/base/random.hpp"
 #include "solvers/cover_state.hpp"
 #include "solvers/deadline.hpp"
+#include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 
 namespace osvp::local_search_detail {
@@ -91,6 +93,17 @@ class SearchRun {
   // True when a selection of this cost would beat the best.
   [[nodiscard]] bool beats_best(double cost) const {
     return !best_ || cost < best_cost_ - tolerance_;
+  }
+
+  // The common start of every search: the given selection completed by greedy, recorded when
+  // feasible. Greedy's message (why it got stuck) is kept for a run that finds nothing.
+  void start_from(std::span<const ColumnIndex> start) {
+    state_.assign(start);
+    const GreedyResult greedy = complete_greedily(state_);
+    flips_ += static_cast<std::int64_t>(state_.num_selected());
+    if (!greedy.feasible) message_ = greedy.message;
+    if (state_.is_feasible()) record_best();
+    start_cost_ = best_cost_;
   }
 
   // Records the state when it is feasible (the caller checks) and cheaper than the best.

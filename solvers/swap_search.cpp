@@ -134,12 +134,7 @@ class SwapSearch : SearchRun {
 
  private:
   void begin(std::span<const ColumnIndex> start) {
-    state_.assign(start);
-    const GreedyResult greedy = complete_greedily(state_);
-    flips_ += static_cast<std::int64_t>(state_.num_selected());
-    if (!greedy.feasible) message_ = greedy.message;
-    if (state_.is_feasible()) record_best();
-    start_cost_ = best_cost_;
+    start_from(start);
     pairs_.rebuild();
   }
 
