@@ -102,6 +102,17 @@ void report_no_solution(const std::string& instance, const Solution& s) {
             << (s.message.empty() ? "" : " (" + s.message + ")") << "\n";
 }
 
+// The output file and the --from/--to formats, shared by export and convert.
+void add_output_format_options(CLI::App& cmd, std::string& out, std::string& from,
+                               std::string& to) {
+  cmd.add_option("output", out, "output file: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx")
+      ->required();
+  cmd.add_option("--from", from, "input format (auto, native, orlib, rail, steiner, mtx)")
+      ->capture_default_str();
+  cmd.add_option("--to", to, "output format (auto, native, orlib, mps, lp, mtx)")
+      ->capture_default_str();
+}
+
 }  // namespace
 
 template <class Args>
@@ -241,13 +252,7 @@ void add_export_command(CLI::App& app, CommandContext& context) {
   CLI::App* cmd = app.add_subcommand(
       "export", "write the formulated model (before or after presolve) as native, MPS or LP");
   cmd->add_option("instance", args->in, "raw instance")->required();
-  cmd->add_option("output", args->out,
-                  "output file: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx")
-      ->required();
-  cmd->add_option("--from", args->from, "input format (auto, native, orlib, rail, steiner, mtx)")
-      ->capture_default_str();
-  cmd->add_option("--to", args->to, "output format (auto, native, orlib, mps, lp, mtx)")
-      ->capture_default_str();
+  add_output_format_options(*cmd, args->out, args->from, args->to);
   cmd->add_flag("--presolved", args->presolved,
                 "write the presolved model (forced columns removed; their cost is the objective "
                 "offset, recorded in "
@@ -293,13 +298,7 @@ void add_convert_command(CLI::App& app, CommandContext& context) {
   CLI::App* cmd =
       app.add_subcommand("convert", "convert an instance between formats (by extension or flag)");
   cmd->add_option("input", args->in, "input instance")->required();
-  cmd->add_option("output", args->out,
-                  "output file: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx")
-      ->required();
-  cmd->add_option("--from", args->from, "input format (auto, native, orlib, rail, steiner, mtx)")
-      ->capture_default_str();
-  cmd->add_option("--to", args->to, "output format (auto, native, orlib, mps, lp, mtx)")
-      ->capture_default_str();
+  add_output_format_options(*cmd, args->out, args->from, args->to);
   cmd->callback([args, &context] {
     context.run = [args, &context] {
       const Instance instance = read_instance(args->in, format_flag(args->from, "--from"));
