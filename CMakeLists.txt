@@ -30,6 +30,9 @@ if(OSVP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OSVP_SANITIZE)
+  # OSVP_SANITIZED lets timing tests allow for the sanitizers' slowdown of the code around the
+  # back ends (formulation, presolve, checker); the limits themselves are tested unchanged.
+  add_compile_definitions(OSVP_SANITIZED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

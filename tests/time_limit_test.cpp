@@ -34,8 +34,19 @@ extern char** environ;
 namespace osvp {
 namespace {
 
+// The rule: the limit plus 10% plus 50 ms. Under AddressSanitizer the work around a
+// back end's own clock (formulating, presolving and checking a probe) runs several times slower,
+// so the fixed part grows; the proportional part, what the back ends control, stays 10%.
+#ifdef OSVP_SANITIZED
+constexpr double kFixedAllowance = 0.5;
+constexpr double kSlowdown = 4;
+#else
+constexpr double kFixedAllowance = 0.05;
+constexpr double kSlowdown = 1;
+#endif
+
 double allowed(double limit) {
-  return limit * 1.1 + 0.05;
+  return limit * 1.1 + kFixedAllowance;
 }
 
 const Instance& rail507() {
@@ -179,11 +190,12 @@ TEST(TimeLimit, PlanHonoursThePerSolveLimit) {
     o.alpha = 8;
     o.solver = solver;
     o.optimal_probes = true;
-    o.time_limit_seconds = 0.3;
+    // Long enough for the easy probe at beta 0 to find a plan, also when slowed by sanitizers.
+    o.time_limit_seconds = 0.3 * kSlowdown;
     const PlanResult plan = run_plan(o);
     ASSERT_TRUE(plan.search.has_value());
     for (const auto& p : plan.search->probes)
-      EXPECT_LE(p.seconds, allowed(0.3) + 0.1) << solver << " beta " << p.beta;
+      EXPECT_LE(p.seconds, allowed(o.time_limit_seconds) + 0.1) << solver << " beta " << p.beta;
     const Verdict v = check_solution(plan.model->model, *plan.solution);
     EXPECT_TRUE(v.ok) << v.problem;
   }
