@@ -15,6 +15,7 @@
 #include "analysis/checked_solve.hpp"
 #include "analysis/plan/planner.hpp"
 #include "benchmarks/bench_support.hpp"
+#include "benchmarks/paper_models.hpp"
 #include "instances/visibility/instance_builder.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
@@ -45,15 +46,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> probe_lines;
   for (const auto& mesh : bench::mesh_table(cache)) {
     if (!std::regex_search(mesh.name, pattern)) continue;
-    InstanceBuildOptions build;
-    build.mesh = mesh.file;
-    build.views = views;
-    const Instance raw = build_visibility_instance(build).instance;
+    const Instance raw = bench::paper_visibility_instance(mesh.file, views);
     for (int alpha = alpha_lo; alpha <= alpha_hi; ++alpha) {
-      FormulationOptions f;
-      f.alpha = alpha;
-      f.row_filter = RowFilter::kPaperCompatible;
-      f.initial_position = kDefaultInitialView;
+      const FormulationOptions f = bench::paper_formulation(alpha);
       SolverOptions so;
       so.time_limit_seconds = time_limit;
       BranchAndBoundBackend own;
