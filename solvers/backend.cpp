@@ -31,7 +31,10 @@ const std::vector<Entry>& registry() {
       {{"lp-ipopt",
         "LP relaxation by Ipopt, certified dual bound, threshold and randomized rounding", false},
        &make_one<LpIpoptBackend>},
-      {{"local-search", "row- and conflict-weighting local search (RWLS-style) from greedy", false},
+      {{"local-search",
+        "weighting local search from greedy (RWLS-style; a swap search on small models with "
+        "conflicts)",
+        false},
        &make_one<LocalSearchBackend>},
   };
   return entries;
