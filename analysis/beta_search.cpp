@@ -78,7 +78,9 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
   while (hi - lo > 1) {
     if (clock.expired()) {
       result.decided = false;
-      result.note = clock.interrupted() ? "interrupted" : "total time limit reached";
+      result.note = std::string(clock.interrupted() ? "interrupted" : "total time limit reached") +
+                    (best ? ": the beta found is feasible but may not be the largest"
+                          : ": no feasible beta found, none proved infeasible");
       break;
     }
     // The first probe is beta = 0 (if it is infeasible, no beta is feasible).

@@ -519,8 +519,8 @@ TEST(StudyCli, TinyGridInParallelInGridOrderWithCheckedResults) {
   const std::string out = dir.file("study.csv");
   const auto r = testing::run_osvp(
       "study --objects builtin:default builtin:cup --alphas 1-2 --solvers exact,cbc "
-      "--views 40 --grid 30 --jobs 2 --time-limit 600 -o '" +
-      out + "'");  // every run must be proved: no limit a slow (sanitizer) build could reach
+      "--views 40 --grid 30 --jobs 2 --time-limit 120 -o '" +
+      out + "'");  // every run must be proved, also in a slower (sanitizer) build
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + out + ": 8 runs"), std::string::npos) << r.out;
   const CsvTable t = read_csv_file(out);

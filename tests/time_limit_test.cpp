@@ -343,8 +343,8 @@ INSTANTIATE_TEST_SUITE_P(
                       {"plan", "--solver", "local-search", "--time-limit", "5", "-o", "{D}/plan"},
                       1500},
         InterruptCase{"plan_during_cbc",
-                      {"plan", "--solver", "cbc", "--grid", "100", "--alpha", "10",
-                       "--optimal-probes", "--time-limit", "20", "-o", "{D}/plan"},
+                      {"plan", "--solver", "cbc", "--optimal-probes", "--time-limit", "20", "-o",
+                       "{D}/plan"},  // about 7 s of CBC probes after 0.1 s of visibility
                       2200},
         InterruptCase{"study",
                       {"study", "--objects", "builtin:default", "builtin:cup", "--alphas", "3-8",
