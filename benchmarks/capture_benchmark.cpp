@@ -26,32 +26,11 @@ namespace {
 
 using namespace osvp;
 
-std::string default_mesh_cache() {
-  if (const char* env = std::getenv("OSVP_MESH_CACHE")) return env;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME")) return std::string(xdg) + "/osvp/meshes";
-  const char* home = std::getenv("HOME");
-  return std::string(home != nullptr ? home : ".") + "/.cache/osvp/meshes";
-}
-
-struct MeshEntry {
-  std::string name, file;  // file empty: the built-in mug
-};
-
-std::vector<MeshEntry> mesh_table(const std::string& cache) {
-  std::vector<MeshEntry> out{{"mug (builtin)", ""}};
-  std::ifstream in(bench::shared_dir() + "/benchmarks/meshes.tsv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string name, package, path;
-    std::getline(ss, name, '\t');
-    std::getline(ss, package, '\t');
-    std::getline(ss, path, '\t');
-    if (name.empty()) continue;
-    const std::string file = cache + "/" + name + path.substr(path.rfind('.'));
-    if (std::filesystem::exists(file)) out.push_back({name, file});
-  }
+// The built-in mug (file empty), then the public meshes that are in the cache.
+std::vector<bench::MeshEntry> cached_meshes(const std::string& cache) {
+  std::vector<bench::MeshEntry> out{{"mug (builtin)", ""}};
+  for (const auto& m : bench::mesh_table(cache))
+    if (std::filesystem::exists(m.file)) out.push_back(m);
   return out;
 }
 
@@ -59,7 +38,7 @@ std::vector<MeshEntry> mesh_table(const std::string& cache) {
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  std::string cache = default_mesh_cache();
+  std::string cache = bench::default_mesh_cache();
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--meshes") == 0) cache = argv[i + 1];
@@ -84,7 +63,7 @@ int main(int argc, char** argv) {
         cores);
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
     const CameraIntrinsics camera;
-    for (const auto& m : mesh_table(cache)) {
+    for (const auto& m : cached_meshes(cache)) {
       const TriangleMesh mesh =
           normalize_mesh(m.file.empty() ? make_mug() : load_mesh(m.file)).mesh;
       const double build = bench::median_seconds(repeats, [&] { MeshRayCaster caster(mesh); });
