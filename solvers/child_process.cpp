@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -75,6 +76,7 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const Deadli
   }
   std::fflush(stdout);
   std::fflush(stderr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     out.message = std::string("cannot start the solver process: ") + std::strerror(errno);
@@ -84,6 +86,9 @@ ChildOutcome run_in_child(const std::function<std::string()>& work, const Deadli
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // Dies with the parent: a killed osvp (or study run process) leaves no solver behind.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
     run_child(fds[1], work);
   }
   ::close(fds[1]);

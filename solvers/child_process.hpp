@@ -14,7 +14,12 @@
 // through a pipe; it ends with _exit, so the parent's atexit handlers, destructors and buffered
 // output do not run twice (stdout and stderr are flushed before the fork; what the child prints
 // itself is flushed before it exits). Only the calling thread exists in the child, so `work`
-// must not wait for other threads of the parent.
+// must not wait for other threads of the parent, and the caller must be the process's only
+// running thread: a lock another thread holds at the fork (the allocator's under
+// AddressSanitizer, a stdio stream's) stays taken forever in the child. osvp never forks beside
+// another thread: visibility and rendering join their threads before they return, and a study
+// runs its parallel runs as processes (analysis/study/study_runner.hpp). The child dies with
+// its parent (PR_SET_PDEATHSIG), so a killed parent leaves no solver running.
 #pragma once
 
 #include <cstdint>

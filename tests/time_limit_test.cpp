@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "analysis/beta_search.hpp"
@@ -297,6 +298,25 @@ void expect_only_log(const std::string& folder) {
     EXPECT_EQ(e.path().filename().string(), "log.txt") << e.path();
 }
 
+// No process is left whose command line names the folder (run processes of a study, CBC or
+// Ipopt children: forks keep the parent's command line). Killed children may take a moment.
+void expect_no_process_left(const std::string& folder) {
+  std::vector<std::string> left;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    left.clear();
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+      const std::string pid = e.path().filename().string();
+      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream in(e.path() / "cmdline", std::ios::binary);
+      const std::string cmdline((std::istreambuf_iterator<char>(in)), {});
+      if (cmdline.find(folder) != std::string::npos) left.push_back(pid);
+    }
+    if (left.empty()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ADD_FAILURE() << left.size() << " processes left, the first pid " << left.front();
+}
+
 void interrupt_twice(pid_t pid, int first_ms) {
   std::this_thread::sleep_for(std::chrono::milliseconds(first_ms));
   kill(pid, SIGINT);
@@ -325,6 +345,7 @@ TEST_P(CtrlC, ExitsWith130AndWritesNothing) {
   EXPECT_NE(testing::read_text(log).find("interrupted"), std::string::npos)
       << testing::read_text(log);
   expect_only_log(dir.path());
+  expect_no_process_left(dir.path());
 }
 
 void PrintTo(const InterruptCase& c, std::ostream* os) {
@@ -349,7 +370,13 @@ INSTANTIATE_TEST_SUITE_P(
         InterruptCase{"study",
                       {"study", "--objects", "builtin:default", "builtin:cup", "--alphas", "3-8",
                        "--solvers", "local-search", "--time-limit", "5", "-o", "{D}/study.csv"},
-                      1500}),
+                      1500},
+        // Two run processes, one of them inside CBC's child process at the interrupt.
+        InterruptCase{"study_in_processes_with_cbc",
+                      {"study", "--objects", "builtin:default", "builtin:cup", "--alphas", "5-8",
+                       "--solvers", "cbc,local-search", "--optimal-probes", "--time-limit", "20",
+                       "--jobs", "2", "-o", "{D}/study.csv"},
+                      2200}),
     [](const ::testing::TestParamInfo<InterruptCase>& info) {
       return std::string(info.param.name);
     });

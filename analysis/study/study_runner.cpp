@@ -4,14 +4,21 @@
 #include "analysis/evaluation/coverage_proxies.hpp"
 #include "instances/mesh/degradation.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <condition_variable>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <map>
-#include <mutex>
-#include <set>
-#include <thread>
+#include <stdexcept>
 
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
@@ -21,15 +28,14 @@
 #include "instances/formats/instance_io.hpp"
 #include "instances/visibility/instance_builder.hpp"
 #include "solvers/backend.hpp"
+#include "solvers/child_process.hpp"
 #include "solvers/deadline.hpp"
 
 namespace osvp {
 namespace {
 
-// Back ends whose library must not run twice at once in one process (see the header).
-bool is_process_exclusive(const std::string& solver) {
-  return solver == "cbc" || solver == "lp-ipopt";
-}
+// Longest wait between two looks at the interrupt flag while run processes work.
+constexpr int kPollMilliseconds = 5;
 
 void throw_if_interrupted(const std::atomic<bool>* interrupt) {
   if (interrupt != nullptr && interrupt->load()) throw Interrupted();
@@ -262,7 +268,94 @@ RunOutcome run_study_run(const StudySpec& spec, const StudyRun& run, const Loade
 
 namespace {
 
-// The shared state of the worker threads: which runs are taken, done and active.
+// What the scheduler keeps of a finished run: its row and what the progress report and the
+// matched baselines need. Plain data, so that a run process can send it through a pipe.
+struct RunDigest {
+  CsvRecord row;
+  std::optional<std::int32_t> views;  // the plan's view count (matched baselines use it)
+  std::string status, summary;
+  double seconds = 0;
+};
+
+RunDigest digest_of(const RunOutcome& outcome) {
+  RunDigest d;
+  d.row = study_row(outcome);
+  if (outcome.plan) d.views = static_cast<std::int32_t>(outcome.plan->views.size());
+  d.status = outcome.status;
+  d.summary = one_line(outcome);
+  d.seconds = outcome.seconds_total.value_or(0);
+  return d;
+}
+
+// The message of a run process: a tag, then the digest (tag 0) or an internal error (tag 1).
+std::string encode_digest(const RunDigest& d) {
+  ByteWriter w;
+  w.put<std::uint8_t>(0);
+  w.put<std::uint64_t>(d.row.size());
+  for (const auto& field : d.row) w.put_string(field);
+  w.put<std::uint8_t>(d.views ? 1 : 0);
+  w.put<std::int32_t>(d.views.value_or(0));
+  w.put_string(d.status);
+  w.put_string(d.summary);
+  w.put(d.seconds);
+  return w.take();
+}
+
+std::string encode_error(const std::string& message) {
+  ByteWriter w;
+  w.put<std::uint8_t>(1);
+  w.put_string(message);
+  return w.take();
+}
+
+// Throws std::runtime_error for an internal error of the run, or a malformed message.
+RunDigest decode_digest(const std::string& bytes) {
+  ByteReader r(bytes);
+  if (r.get<std::uint8_t>() == 1) throw std::runtime_error(r.get_string());
+  RunDigest d;
+  const auto fields = r.get<std::uint64_t>();
+  if (fields > bytes.size()) throw std::runtime_error("malformed result from a run process");
+  for (std::uint64_t k = 0; k < fields; ++k) d.row.push_back(r.get_string());
+  const bool has_views = r.get<std::uint8_t>() != 0;
+  const auto views = r.get<std::int32_t>();
+  if (has_views) d.views = views;
+  d.status = r.get_string();
+  d.summary = r.get_string();
+  d.seconds = r.get<double>();
+  return d;
+}
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// A run process: the pid (also its process group), the read end of its pipe, what it sent.
+struct RunProcess {
+  pid_t pid = -1;
+  int fd = -1;
+  std::size_t k = 0;
+  std::string bytes;
+};
+
+// Kills a run process and whatever it started (its CBC or Ipopt child), and reaps it.
+void kill_run_process(const RunProcess& p) {
+  ::kill(-p.pid, SIGKILL);
+  ::kill(p.pid, SIGKILL);
+  ::close(p.fd);
+  int status = 0;
+  while (::waitpid(p.pid, &status, 0) < 0 && errno == EINTR) {
+  }
+}
+
+// Which runs are taken and done; runs them in this process (jobs 1) or in `jobs` run
+// processes at once. Single-threaded: the run processes are forked from this thread only.
 class StudyScheduler {
  public:
   StudyScheduler(const StudySpec& spec, const std::vector<StudyRun>& runs,
@@ -281,39 +374,36 @@ class StudyScheduler {
     for (std::size_t k = 0; k < runs.size(); ++k) position_[runs[k].index] = k;
   }
 
-  void work() {
-    while (true) {
-      std::size_t k = 0;
-      std::optional<std::int32_t> matched_views;
-      {
-        std::unique_lock lock(mutex_);
-        std::optional<std::size_t> next;
-        cv_.wait(lock, [&] { return stop_ || all_taken() || (next = next_ready()).has_value(); });
-        if (stop_ || !next) return;
-        k = *next;
-        taken_[k] = true;
-        if (is_process_exclusive(runs_[k].solver)) active_exclusive_.insert(runs_[k].solver);
-        if (runs_[k].matched_run) matched_views = views_[position_.at(*runs_[k].matched_run)];
-      }
-      try {
-        const StudyRun& run = runs_[k];
-        RunOutcome outcome =
-            run_study_run(spec_, run, objects_[run.object], matched_views, options_.interrupt);
-        outcome.study_id = id_;
-        outcome.runs_in_study = runs_in_study_;
-        finish(k, outcome);
-      } catch (...) {
-        std::lock_guard lock(mutex_);
-        if (!error_) error_ = std::current_exception();
-        stop_ = true;
-        cv_.notify_all();
-        return;
-      }
+  void run_here() {
+    while (const std::optional<std::size_t> next = next_ready()) {
+      taken_[*next] = true;
+      finish(*next, digest_of(run(*next)));
     }
   }
 
+  void run_in_processes(int jobs) {
+    std::vector<RunProcess> active;
+    try {
+      while (true) {
+        throw_if_interrupted(options_.interrupt);
+        while (static_cast<int>(active.size()) < jobs) {
+          const std::optional<std::size_t> next = next_ready();
+          if (!next) break;
+          taken_[*next] = true;
+          active.push_back(start_run_process(*next));
+        }
+        if (active.empty()) break;
+        wait_for_run_processes(active);
+      }
+    } catch (...) {
+      for (const RunProcess& p : active) kill_run_process(p);
+      throw;
+    }
+    if (finished_ != static_cast<std::int64_t>(runs_.size()))
+      throw std::logic_error("study: runs left that can never start");
+  }
+
   StudyResult result() {
-    if (error_) std::rethrow_exception(error_);
     StudyResult r;
     r.header = study_header();
     r.runs_in_study = runs_in_study_;
@@ -324,36 +414,120 @@ class StudyScheduler {
   }
 
  private:
-  [[nodiscard]] bool all_taken() const {
-    return std::all_of(taken_.begin(), taken_.end(), [](bool b) { return b; });
+  RunOutcome run(std::size_t k) const {
+    const StudyRun& r = runs_[k];
+    std::optional<std::int32_t> matched_views;
+    if (r.matched_run) matched_views = views_[position_.at(*r.matched_run)];
+    RunOutcome outcome =
+        run_study_run(spec_, r, objects_[r.object], matched_views, options_.interrupt);
+    outcome.study_id = id_;
+    outcome.runs_in_study = runs_in_study_;
+    return outcome;
   }
 
-  // A run that can start: not taken, its matched run done, its process-exclusive back end
-  // free. Runs of an exclusive back end go one after the other, so they are the study's
-  // critical path: a free exclusive run is taken first, otherwise the first run in grid order.
+  // Forks the process of run k. The child is in its own process group, so that killing the
+  // group also stops a CBC or Ipopt child of its own; it sends its digest (or its internal
+  // error) and ends with _exit (no atexit handlers or buffered output of the parent twice).
+  RunProcess start_run_process(std::size_t k) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0)
+      throw std::runtime_error(std::string("study: cannot create a pipe: ") + std::strerror(errno));
+    std::fflush(stdout);
+    std::fflush(stderr);
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw std::runtime_error(std::string("study: cannot start a run process: ") +
+                               std::strerror(errno));
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      ::setpgid(0, 0);
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      int code = 0;
+      std::string message;
+      try {
+        message = encode_digest(digest_of(run(k)));
+      } catch (const Interrupted&) {
+        code = 130;
+      } catch (const std::exception& e) {
+        message = encode_error(e.what());
+      } catch (...) {
+        message = encode_error("unknown exception");
+      }
+      if (code == 0 && !write_all(fds[1], message)) code = 2;
+      std::fflush(stdout);
+      std::fflush(stderr);
+      ::_exit(code);
+    }
+    ::setpgid(pid, pid);  // also here: the group exists before any kill of it
+    ::close(fds[1]);
+    return RunProcess{pid, fds[0], k, {}};
+  }
+
+  // Waits up to a few milliseconds for output of the run processes; finishes those that ended.
+  void wait_for_run_processes(std::vector<RunProcess>& active) {
+    std::vector<pollfd> polls;
+    for (const RunProcess& p : active) polls.push_back(pollfd{p.fd, POLLIN, 0});
+    if (::poll(polls.data(), polls.size(), kPollMilliseconds) <= 0) return;  // or EINTR
+    for (std::size_t a = 0; a < active.size();) {
+      if (polls[a].revents == 0) {
+        ++a;
+        continue;
+      }
+      RunProcess& p = active[a];
+      char buffer[1 << 16];
+      const ssize_t n = ::read(p.fd, buffer, sizeof buffer);
+      if (n > 0 || (n < 0 && errno == EINTR)) {
+        if (n > 0) p.bytes.append(buffer, static_cast<std::size_t>(n));
+        ++a;
+        continue;
+      }
+      const RunProcess ended = p;
+      active.erase(active.begin() + static_cast<std::ptrdiff_t>(a));
+      polls.erase(polls.begin() + static_cast<std::ptrdiff_t>(a));
+      finish_run_process(ended);
+    }
+  }
+
+  void finish_run_process(const RunProcess& p) {
+    ::close(p.fd);
+    int status = 0;
+    while (::waitpid(p.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    throw_if_interrupted(options_.interrupt);
+    const std::string what = "study run " + std::to_string(runs_[p.k].index) + ": ";
+    if (WIFSIGNALED(status))
+      throw std::runtime_error(what + "the run process was killed by signal " +
+                               std::to_string(WTERMSIG(status)));
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      throw std::runtime_error(what + "the run process exited with code " +
+                               std::to_string(WEXITSTATUS(status)));
+    try {
+      finish(p.k, decode_digest(p.bytes));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(what + e.what());
+    }
+  }
+
+  // A run that can start: not taken, its matched run done; the first in grid order.
   [[nodiscard]] std::optional<std::size_t> next_ready() const {
-    std::optional<std::size_t> first;
     for (std::size_t k = 0; k < runs_.size(); ++k) {
       if (taken_[k]) continue;
       const StudyRun& run = runs_[k];
       if (run.matched_run && !done_[position_.at(*run.matched_run)]) continue;
-      const bool exclusive = is_process_exclusive(run.solver);
-      if (exclusive && active_exclusive_.count(run.solver) > 0) continue;
-      if (exclusive) return k;
-      if (!first) first = k;
+      return k;
     }
-    return first;
+    return std::nullopt;
   }
 
-  void finish(std::size_t k, const RunOutcome& outcome) {
-    CsvRecord row = study_row(outcome);  // outside the lock: evaluation columns may be slow
-    std::lock_guard lock(mutex_);
-    rows_[k] = std::move(row);
-    if (outcome.plan) views_[k] = static_cast<std::int32_t>(outcome.plan->views.size());
+  void finish(std::size_t k, RunDigest digest) {
+    rows_[k] = std::move(digest.row);
+    views_[k] = digest.views;
     done_[k] = true;
-    if (is_process_exclusive(runs_[k].solver)) active_exclusive_.erase(runs_[k].solver);
-    if (outcome.status == "failed" || outcome.status == "skipped") ++failed_;
-    if (outcome.status == "check-failed") ++check_failures_;
+    if (digest.status == "failed" || digest.status == "skipped") ++failed_;
+    if (digest.status == "check-failed") ++check_failures_;
     ++finished_;
     if (options_.on_run_done) {
       RunReport report;
@@ -361,12 +535,11 @@ class StudyScheduler {
       report.total = static_cast<std::int64_t>(runs_.size());
       report.run = &runs_[k];
       report.object = spec_.objects[runs_[k].object].name;
-      report.status = outcome.status;
-      report.summary = one_line(outcome);
-      report.seconds = outcome.seconds_total.value_or(0);
+      report.status = digest.status;
+      report.summary = digest.summary;
+      report.seconds = digest.seconds;
       options_.on_run_done(report);
     }
-    cv_.notify_all();
   }
 
   const StudySpec& spec_;
@@ -377,15 +550,10 @@ class StudyScheduler {
   const std::string id_;
   std::map<std::int64_t, std::size_t> position_;  // grid index -> position in runs_
 
-  std::mutex mutex_;
-  std::condition_variable cv_;
   std::vector<CsvRecord> rows_;
   std::vector<std::optional<std::int32_t>> views_;
   std::vector<bool> done_, taken_;
-  std::set<std::string> active_exclusive_;
   std::int64_t finished_ = 0, failed_ = 0, check_failures_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
 };
 
 }  // namespace
@@ -399,13 +567,13 @@ StudyResult run_study(const StudySpec& spec, const StudyRunOptions& options) {
   const std::vector<StudyRun> runs = options.shard ? shard_runs(all, *options.shard) : all;
   StudyScheduler scheduler(spec, runs, objects, options, static_cast<std::int64_t>(all.size()));
   if (options.on_start) options.on_start(static_cast<std::int64_t>(runs.size()));
-  const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(runs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back([&scheduler] { scheduler.work(); });
-  for (auto& t : pool) t.join();
-  StudyResult result = scheduler.result();
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(runs.size())));
+  if (jobs == 1)
+    scheduler.run_here();
+  else
+    scheduler.run_in_processes(jobs);
   throw_if_interrupted(options.interrupt);
-  return result;
+  return scheduler.result();
 }
 
 }  // namespace osvp

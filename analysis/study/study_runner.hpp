@@ -1,21 +1,29 @@
-// Running a study: the runs of the grid (or of one shard) on a pool of threads, one row each.
+// Running a study: the runs of the grid (or of one shard), one row each, `jobs` at a time.
 //
-// Every run is independent (its own back end, its own plan), so runs go to `jobs` threads and
-// the rows are put back into grid order: the same study gives the same CSV bytes whatever the
-// completion order, except for the time columns (and results a time limit decided).
+// Every run is independent (its own back end, its own plan), so with jobs > 1 each run is a
+// process of its own, forked from the study's single thread, and the rows are put back into
+// grid order: the same study gives the same CSV bytes whatever the completion order, except
+// for the time columns (and results a time limit decided).
 //
-// Scheduling: a free thread takes the first run in grid order that can start. A matched
-// baseline can start when its ours run is done (ours runs come first in each group, so they
-// are taken first). CBC and Ipopt (with MUMPS) are not safe to run twice at once in one process
-// (coin-or/Cbc#332, coin-or/Ipopt#733), so at most one run per such back end is active, and
-// such runs are taken first when their back end is free (they form the longest chain); the
-// others run beside them. Serializing whole runs, not locking inside the back end, keeps every
-// measured time free of waiting.
+// Why processes, not threads: CBC and Ipopt run in a child process of their own to honour a
+// hard time limit (solvers/child_process.hpp), and a fork from a multi-threaded process copies
+// whatever lock another thread held at that moment (the allocator's, a stdio stream's) into a
+// child that can then never take it: measured, a parallel study with CBC hung in the
+// AddressSanitizer build, its CBC child waiting forever on the allocator lock of the other
+// thread. A run process is single-threaded, so its own forks are safe. It also isolates the
+// libraries that are not safe to run twice at once in one process (CBC, coin-or/Cbc#332;
+// Ipopt with MUMPS, coin-or/Ipopt#733), so runs of every back end go side by side, and a run's
+// memory is returned when it ends. The cost, a fork per run, is a millisecond beside runs of
+// tenths of seconds and more.
+//
+// Scheduling: the first run in grid order that can start. A matched baseline can start when
+// its ours run is done (ours runs come first in each group, so they are taken first).
 //
 // A run's own failure (no feasible plan, a demand above a row's length) is its row: status
 // "failed" with the message. A checker rejection is a row with status "check-failed" (a bug,
-// reported by the command's exit code). Ctrl-C stops every run promptly and throws Interrupted;
-// an internal error stops the study and is rethrown. Neither leaves any row behind.
+// reported by the command's exit code). Ctrl-C stops every run promptly (run processes and
+// their children are killed) and throws Interrupted; an internal error, or a run process that
+// dies, stops the study and is rethrown. Neither leaves any row behind.
 #pragma once
 
 #include <memory>
@@ -57,7 +65,7 @@ RunOutcome run_study_run(const StudySpec& spec, const StudyRun& run, const Loade
                          std::optional<std::int32_t> matched_views,
                          const std::atomic<bool>* interrupt);
 
-// Reported after every finished run (from the worker thread, under the runner's lock).
+// Reported after every finished run (from the study's thread).
 struct RunReport {
   std::int64_t done = 0;   // runs finished so far
   std::int64_t total = 0;  // runs to do (in this shard)
