@@ -13,6 +13,9 @@
 //   --models DIR  read the models and optima written by --dump instead of building them
 //   --wall-clock  time limit and times on the wall clock; by default they count the search
 //                 thread's CPU time, so that the figures do not depend on the machine's load
+//   --move-budget N  stop each run after N moves (also, with a time limit, at the limit): the
+//                 same bits on every machine; the summary gives the moves each optimal run
+//                 needed (median, 90 % and max), the figure to compare search variants by
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -46,24 +49,27 @@ struct ViewModel {
 struct Tally {
   int instances = 0, optimal = 0, within = 0, in_time = 0, runs = 0, optimal_runs = 0;
   double worst_gap = 0;
-  std::vector<double> times_to_best;  // of every run
+  std::vector<double> times_to_best;     // of every run
+  std::vector<double> moves_to_optimum;  // of every optimal run
 };
 
 // Runs the local search on one model for each seed and prints the row of the worst seed.
-void run_model(const ViewModel& vm, double limit, std::uint64_t seed, int seeds, bool presolve,
-               LocalSearchClock clock, Tally& tally) {
+void run_model(const ViewModel& vm, double limit, std::int64_t budget, std::uint64_t seed,
+               int seeds, bool presolve, LocalSearchClock clock, Tally& tally) {
   double worst_gap = -1, worst_to_best = 0, worst_found = 0, rate = 0;
   int optimal_seeds = 0;
   for (int s = 0; s < seeds; ++s) {
     LocalSearchBackend ls({.clock = clock});
     SolverOptions so;
     so.time_limit_seconds = limit;
+    so.move_budget = budget;
     so.seed = seed + static_cast<std::uint64_t>(s);
     const Solution sol = solve_with_presolve_checked(ls, vm.model, so, presolve).solution;
     const double gap =
         has_solution(sol.status) ? 100.0 * (sol.objective - vm.optimum) / vm.optimum : 100.0;
     const double to_best = sol.statistic("seconds_to_best", sol.seconds);
     optimal_seeds += gap <= 1e-9;
+    if (gap <= 1e-9) tally.moves_to_optimum.push_back(sol.statistic("move_of_best"));
     tally.times_to_best.push_back(to_best);
     rate += sol.statistic("moves_per_second") / seeds;
     if (gap > worst_gap || (gap == worst_gap && to_best > worst_to_best)) {
@@ -92,6 +98,7 @@ int main(int argc, char** argv) {
               views = bench::shared_dir() + "/reference/hemisphere/144.txt", dump, models;
   int alpha_lo = 1, alpha_hi = 7, seeds = 1;
   double limit = 0.1;
+  std::int64_t budget = -1;
   std::uint64_t seed = 1;
   bool presolve = true;
   LocalSearchClock clock = LocalSearchClock::kThreadCpu;
@@ -106,6 +113,7 @@ int main(int argc, char** argv) {
     if (a == "--seeds") seeds = std::max(1, std::atoi(next));
     if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
     if (a == "--no-presolve") presolve = false;
+    if (a == "--move-budget") budget = std::atoll(next);
     if (a == "--wall-clock") clock = LocalSearchClock::kWall;
     if (a == "--dump") dump = next;
     if (a == "--models") models = next;
@@ -129,7 +137,7 @@ int main(int argc, char** argv) {
       if (!std::regex_search(vm.mesh, pattern) || vm.alpha < alpha_lo || vm.alpha > alpha_hi)
         continue;
       vm.model = read_instance(models + "/" + file);
-      run_model(vm, limit, seed, seeds, presolve, clock, tally);
+      run_model(vm, limit, budget, seed, seeds, presolve, clock, tally);
     }
   } else {
     for (const auto& mesh : bench::mesh_table(cache)) {
@@ -148,7 +156,7 @@ int main(int argc, char** argv) {
           optima_out << vm.mesh << '\t' << alpha << '\t' << vm.beta << '\t' << vm.optimum << '\t'
                      << file << '\n';
         }
-        run_model(vm, limit, seed, seeds, presolve, clock, tally);
+        run_model(vm, limit, budget, seed, seeds, presolve, clock, tally);
       }
     }
   }
@@ -164,4 +172,11 @@ int main(int argc, char** argv) {
       clock == LocalSearchClock::kThreadCpu ? "thread CPU time" : "wall-clock time", limit,
       static_cast<unsigned long long>(seed),
       static_cast<unsigned long long>(seed + static_cast<std::uint64_t>(seeds) - 1));
+  std::vector<double>& m = tally.moves_to_optimum;
+  std::sort(m.begin(), m.end());
+  if (!m.empty())
+    std::printf(
+        "moves to the optimum in the %zu optimal runs: median %.0f, 90 %% %.0f, max %.0f%s\n",
+        m.size(), m[m.size() / 2], m[m.size() * 9 / 10], m.back(),
+        budget >= 0 ? (" (move budget " + std::to_string(budget) + ")").c_str() : "");
 }
