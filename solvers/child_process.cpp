@@ -19,17 +19,6 @@ namespace {
 // Longest wait between two looks at the interrupt flag.
 constexpr int kPollMilliseconds = 5;
 
-bool write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 [[noreturn]] void run_child(int fd, const std::function<std::string()>& work) {
   int code = 0;
   try {
@@ -60,6 +49,17 @@ std::string describe_exit(int status) {
 }
 
 }  // namespace
+
+bool write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
 
 void ByteReader::fail() {
   throw std::runtime_error("malformed result from the solver process");

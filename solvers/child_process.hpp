@@ -63,6 +63,9 @@ double child_grace_seconds(const Deadline& deadline);
 Solution solve_in_child(const std::function<Solution()>& solve, const Deadline& deadline,
                         const std::string& what);
 
+// Writes all of `bytes` to a file descriptor (retrying short writes and EINTR); false on error.
+bool write_all(int fd, const std::string& bytes);
+
 // Solution through the pipe (every field).
 std::string encode_solution(const Solution& s);
 Solution decode_solution(const std::string& bytes);

@@ -325,17 +325,6 @@ RunDigest decode_digest(const std::string& bytes) {
   return d;
 }
 
-bool write_all(int fd, const std::string& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 // A run process: the pid (also its process group), the read end of its pipe, what it sent.
 struct RunProcess {
   pid_t pid = -1;
