@@ -328,6 +328,7 @@ struct InterruptCase {
   const char* name;
   std::vector<std::string> args;  // {D}: the folder
   int first_ms;                   // when the first SIGINT is sent
+  double exit_within_s = 10;      // after the second SIGINT
 };
 
 class CtrlC : public ::testing::TestWithParam<InterruptCase> {};
@@ -341,7 +342,7 @@ TEST_P(CtrlC, ExitsWith130AndWritesNothing) {
   const pid_t pid = start_osvp(args, log);
   ASSERT_GT(pid, 0);
   interrupt_twice(pid, GetParam().first_ms);
-  EXPECT_EQ(wait_exit_code(pid, 10), 130) << testing::read_text(log);
+  EXPECT_EQ(wait_exit_code(pid, GetParam().exit_within_s), 130) << testing::read_text(log);
   EXPECT_NE(testing::read_text(log).find("interrupted"), std::string::npos)
       << testing::read_text(log);
   expect_only_log(dir.path());
@@ -359,7 +360,9 @@ INSTANTIATE_TEST_SUITE_P(
         // search runs every probe of the beta search to its 5 s limit; CBC's probes run in a
         // child process. The first SIGINT comes late enough for osvp to have started (before
         // main installs its handler, SIGINT just kills the process).
-        InterruptCase{"plan_during_visibility", {"plan", "--grid", "100", "-o", "{D}/plan"}, 800},
+        // Visibility looks at the flag before every view (~10-20 ms each at grid 100).
+        InterruptCase{
+            "plan_during_visibility", {"plan", "--grid", "100", "-o", "{D}/plan"}, 800, 1.0},
         InterruptCase{"plan_during_search",
                       {"plan", "--solver", "local-search", "--time-limit", "5", "-o", "{D}/plan"},
                       1500},

@@ -130,6 +130,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
   build.view_radius = options.view_radius;
   build.object_radius_m = options.object_radius_m;
   build.method = options.visibility;
+  build.visibility.interrupt = interrupt;
   plan.built = build_visibility_instance(build);
   for (const auto& t : plan.built.times) plan.times.push_back(t);
   timer.restart();

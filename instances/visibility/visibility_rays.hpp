@@ -11,9 +11,11 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
+#include "instances/base/error.hpp"
 #include "instances/views/camera.hpp"
 #include "instances/voxels/surface_voxels.hpp"
 
@@ -23,7 +25,14 @@ struct VisibilityOptions {
   CameraIntrinsics camera;
   double max_range = 4;  // object units: castRay's maxRange and the deprojection depth
   int threads = 0;       // fast implementation only; 0 = std::thread::hardware_concurrency()
+  // Ctrl-C: looked at before every view; when set, the computation throws Interrupted.
+  const std::atomic<bool>* interrupt = nullptr;
 };
+
+// Throws Interrupted when the flag of `options` is set.
+inline void throw_if_interrupted(const VisibilityOptions& options) {
+  if (options.interrupt != nullptr && options.interrupt->load()) throw Interrupted();
+}
 
 using Float3 = std::array<float, 3>;
 

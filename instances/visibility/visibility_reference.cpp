@@ -42,8 +42,10 @@ Visibility compute_visibility_reference(const SurfaceVoxels& voxels,
   fill_octree(voxels, tree);
   Visibility out;
   out.seen_by_view.reserve(views.size());
-  for (const auto& pose : views)
+  for (const auto& pose : views) {
+    throw_if_interrupted(options);
     out.seen_by_view.push_back(visible_from(tree, voxels, pose, options));
+  }
   return out;
 }
 
