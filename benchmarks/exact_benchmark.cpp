@@ -2,7 +2,10 @@
 // instances of known-optima.tsv: time, nodes, status, objective, and the geometric-mean time
 // ratio own/CBC over the instances both solve to optimality.
 //
-// Usage: osvp_bench_exact [--filter REGEX] [--time-limit S] [--repeats N]
+// Usage: osvp_bench_exact [--filter REGEX] [--time-limit S] [--cbc-time-limit S] [--repeats N]
+//   --cbc-time-limit S  CBC's own limit (default: --time-limit), for instances only our back end
+//                       proves in minutes (NRE, NRF): CBC then ends "feasible" and no ratio is
+//                       taken
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,13 +20,15 @@
 int main(int argc, char** argv) {
   using namespace osvp;
   std::string filter = "^(scp[456]|scp[abcd])";
-  double time_limit = 60;
+  double time_limit = 60, cbc_time_limit = -1;
   int repeats = 1;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--filter") == 0) filter = argv[i + 1];
     if (std::strcmp(argv[i], "--time-limit") == 0) time_limit = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--cbc-time-limit") == 0) cbc_time_limit = std::atof(argv[i + 1]);
   }
+  if (cbc_time_limit < 0) cbc_time_limit = time_limit;
   const std::regex pattern(filter);
   std::printf(
       "| instance | optimum | own status | own obj | own s | own nodes | cbc status | cbc obj | "
@@ -36,13 +41,15 @@ int main(int argc, char** argv) {
     const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
     SolverOptions options;
     options.time_limit_seconds = time_limit;
+    SolverOptions cbc_options = options;
+    cbc_options.time_limit_seconds = cbc_time_limit;
     BranchAndBoundBackend own;
     CbcBackend cbc;
     std::vector<double> own_t, cbc_t;
     Solution a, b;
     for (int r = 0; r < repeats; ++r) {  // alternate so both see the same machine state
       own_t.push_back(bench::seconds_of([&] { a = solve_checked(own, in, options); }));
-      cbc_t.push_back(bench::seconds_of([&] { b = solve_checked(cbc, in, options); }));
+      cbc_t.push_back(bench::seconds_of([&] { b = solve_checked(cbc, in, cbc_options); }));
     }
     const double ta = bench::median(own_t), tb = bench::median(cbc_t);
     ++total;
@@ -60,7 +67,7 @@ int main(int argc, char** argv) {
   std::printf(
       "\nown proved %d/%d (%d equal to the known optimum), cbc proved %d/%d; geometric-mean time "
       "ratio own/cbc "
-      "over %zu instances both proved: %.3f (time limit %.0f s, median of %d)\n",
+      "over %zu instances both proved: %.3f (time limit %.0f s, cbc %.0f s, median of %d)\n",
       own_proved, total, correct, cbc_proved, total, ratios.size(), bench::geometric_mean(ratios),
-      time_limit, repeats);
+      time_limit, cbc_time_limit, repeats);
 }

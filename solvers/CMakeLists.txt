@@ -13,6 +13,7 @@ add_library(osvp_solvers STATIC
   lp/lp_rounding.cpp
   postsolve.cpp
   swap_search.cpp
+  symmetry.cpp
   child_process.cpp
 )
 target_link_libraries(osvp_solvers PUBLIC osvp_formulations PRIVATE PkgConfig::CBC PkgConfig::IPOPT)

@@ -9,6 +9,7 @@
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/lp/dual_simplex.hpp"
+#include "solvers/symmetry.hpp"
 
 namespace osvp {
 
@@ -106,14 +107,20 @@ struct Node {
 
 class Search {
  public:
-  Search(const Instance& model, const SolverOptions& options)
+  // `root_fixings`: columns fixed at the root (a region of the orbital branching, below).
+  Search(const Instance& model, const SolverOptions& options,
+         std::vector<TrailEntry> root_fixings = {})
       : model_(model),
         options_(options),
+        root_fixings_(std::move(root_fixings)),
         clock_(options.time_limit_seconds, options.interrupt),
         n_(model.num_columns()),
         integral_costs_(model.has_integral_costs()) {}
 
   Solution run();
+  // The LP bound of the whole model (fixed columns at one): valid for every region of it; 0
+  // when the LP is not solved in time, +inf when it is infeasible.
+  double root_lp_bound();
 
  private:
   SparseLp build_lp() const;
@@ -142,6 +149,7 @@ class Search {
 
   const Instance& model_;
   const SolverOptions& options_;
+  std::vector<TrailEntry> root_fixings_;
   Deadline clock_;
   std::int32_t n_;
   bool integral_costs_;
@@ -508,6 +516,18 @@ std::int32_t Search::choose_branching_column(std::span<const double> x, double b
   return best;
 }
 
+double Search::root_lp_bound() {
+  lp_ = std::make_unique<DualSimplex>(build_lp(), options_.seed);
+  for (ColumnIndex j : model_.fixed_columns) lp_->set_column_bounds(j.value(), 1, 1);
+  LpSolveLimits limits;
+  limits.deadline = &clock_;
+  const LpStatus status = lp_->solve(limits);
+  if (status == LpStatus::kInfeasible) return std::numeric_limits<double>::infinity();
+  if (status == LpStatus::kOptimal || status == LpStatus::kCutoff)
+    return std::max(0.0, lp_->safe_lower_bound());
+  return 0.0;
+}
+
 Solution Search::run() {
   Solution s;
   s.backend = "exact";
@@ -537,6 +557,7 @@ Solution Search::run() {
       forced_rows_.push_back(i.value());
   }
   for (ColumnIndex j : model_.fixed_columns) root_ok = root_ok && fix(j.value(), 1);
+  for (const TrailEntry& f : root_fixings_) root_ok = root_ok && fix(f.column, f.value);
   root_ok = root_ok && propagate();
 
   std::vector<Node> stack;
@@ -702,9 +723,188 @@ Solution Search::run() {
 
 }  // namespace
 
+namespace {
+
+// Orbital branching (Ostrowski, Linderoth, Rossi, Smriglio 2011) at the top of the tree. For an
+// orbit O of the model's symmetry group and any j in O, every solution either has x_k = 1 for
+// all k in O, or has some x_k = 0, and then a symmetry maps it to a solution of the same cost
+// with x_j = 0. So the regions "x_j = 0" and "x_O = 1" contain an optimum whenever the model has
+// one, and infeasibility of both proves infeasibility. In the region x_j = 0 the symmetries that
+// keep j's value (the group of the model with j coloured apart) branch again, down a chain of
+// zero fixings, until no orbit of two or more free columns is left. The regions are then solved
+// one after the other by the branch-and-bound below, sharing the incumbent.
+struct OrbitalRegion {
+  std::vector<TrailEntry> fixings;
+};
+
+struct OrbitalChain {
+  std::vector<OrbitalRegion> regions;  // the deepest "x_j = 0" region first
+  std::int32_t levels = 0;
+  std::int64_t generators = 0;
+  double seconds = 0;
+};
+
+constexpr std::int32_t kMaxOrbitalLevels = 32;
+constexpr double kSymmetrySeconds = 3.0;
+
+// Columns a row forces to one once `zero` columns are out (its other columns equal its demand).
+std::vector<char> forced_ones(const Instance& model, const std::vector<char>& zero) {
+  std::vector<char> one(static_cast<std::size_t>(model.num_columns()), 0);
+  for (RowIndex i : index_range<RowIndex>(model.num_rows())) {
+    std::int32_t left = 0;
+    for (ColumnIndex j : model.matrix.columns_of(i)) left += zero[j.value()] ? 0 : 1;
+    if (left == model.demand[i])
+      for (ColumnIndex j : model.matrix.columns_of(i))
+        if (!zero[j.value()]) one[j.value()] = 1;
+  }
+  return one;
+}
+
+OrbitalChain orbital_chain(const Instance& model, const Deadline& clock) {
+  const Deadline timer;
+  OrbitalChain chain;
+  const std::int32_t n = model.num_columns();
+  std::vector<std::int32_t> colours(static_cast<std::size_t>(n), 0);  // 1: fixed to zero
+  std::vector<char> zero(static_cast<std::size_t>(n), 0);
+  std::vector<TrailEntry> zeros;
+  // The whole chain may take kSymmetrySeconds or a tenth of the limit, whichever is less.
+  const Deadline budget(std::max(0.0, std::min(kSymmetrySeconds, 0.1 * clock.remaining())),
+                        clock.interrupt_flag());
+  std::vector<OrbitalRegion> ones_regions;
+  for (std::int32_t level = 0; level < kMaxOrbitalLevels && !budget.expired(); ++level) {
+    SymmetryOptions options;
+    options.time_limit_seconds = budget.remaining();
+    const SymmetryGroup group = find_column_symmetries(model, colours, options);
+    if (level == 0) chain.generators = static_cast<std::int64_t>(group.generators.size());
+    if (group.generators.empty()) break;
+    const std::vector<char> one = forced_ones(model, zero);
+    std::vector<std::int32_t> size(static_cast<std::size_t>(n), 0);
+    for (std::int32_t j = 0; j < n; ++j)
+      if (!zero[static_cast<std::size_t>(j)] && !one[static_cast<std::size_t>(j)] &&
+          !model.is_fixed(ColumnIndex(j)))
+        ++size[static_cast<std::size_t>(group.orbit[static_cast<std::size_t>(j)])];
+    const auto largest = std::max_element(size.begin(), size.end());
+    if (*largest < 2) break;
+    // The orbit's smallest member is its union-find root: the representative.
+    const auto representative = static_cast<std::int32_t>(largest - size.begin());
+    OrbitalRegion all_one{zeros};
+    for (std::int32_t j = 0; j < n; ++j)
+      if (group.orbit[static_cast<std::size_t>(j)] == representative &&
+          !zero[static_cast<std::size_t>(j)])
+        all_one.fixings.push_back({j, 1});
+    ones_regions.push_back(std::move(all_one));
+    zeros.push_back({representative, 0});
+    zero[static_cast<std::size_t>(representative)] = 1;
+    colours[static_cast<std::size_t>(representative)] = 1;
+    ++chain.levels;
+  }
+  if (chain.levels > 0) {
+    chain.regions.push_back(OrbitalRegion{zeros});
+    for (auto r = ones_regions.rbegin(); r != ones_regions.rend(); ++r)
+      chain.regions.push_back(std::move(*r));
+  }
+  chain.seconds = timer.elapsed();
+  return chain;
+}
+
+// The regions' results as one: the best solution; optimal (or infeasible) only when every
+// region was closed; the bound is the smallest region bound (0 for a region not run).
+Solution solve_orbital_regions(const Instance& model, const SolverOptions& options,
+                               const OrbitalChain& chain, const Deadline& clock) {
+  Solution best;
+  best.backend = "exact";
+  best.seed = options.seed;
+  SolverOptions whole = options;
+  whole.time_limit_seconds = clock.remaining();
+  const double everywhere = Search(model, whole).root_lp_bound();  // for regions not run
+  bool have = false, closed = true;
+  double bound = std::numeric_limits<double>::infinity();
+  double nodes = 0, iterations = 0, strong = 0, depth = 0, first = -1, found = -1;
+  std::string message, source;
+  for (const OrbitalRegion& region : chain.regions) {
+    if (clock.expired() || (options.stop_at_first_solution && have)) {
+      closed = false;
+      bound = std::min(bound, everywhere);
+      if (message.empty())
+        message = clock.interrupted()              ? "interrupted"
+                  : options.stop_at_first_solution ? "stopped at the first solution"
+                                                   : "time limit reached";
+      break;
+    }
+    SolverOptions sub = options;
+    sub.time_limit_seconds = clock.remaining();
+    if (have) sub.initial_solution = best.columns;
+    const double offset = clock.elapsed();
+    Search search(model, sub, region.fixings);
+    const Solution r = search.run();
+    nodes += r.statistic("nodes");
+    iterations += r.statistic("lp_iterations");
+    strong += r.statistic("strong_branchings");
+    depth = std::max(depth, r.statistic("max_depth"));
+    const bool region_closed =
+        r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible;
+    closed = closed && region_closed;
+    if (!region_closed && message.empty()) message = r.message;
+    bound = std::min(bound, r.status == SolveStatus::kInfeasible ? bound : r.lower_bound);
+    if (has_solution(r.status) && (!have || r.objective < best.objective)) {
+      if (!have && r.statistic("time_first_incumbent", -1) >= 0)
+        first = offset + r.statistic("time_first_incumbent");
+      if (r.statistic("time_best_incumbent", -1) >= 0)
+        found = offset + r.statistic("time_best_incumbent");
+      best.columns = r.columns;
+      best.objective = r.objective;
+      have = true;
+      for (const auto& [k, v] : r.options)
+        if (k == "incumbent_source") source = v;
+    }
+  }
+  if (have) {
+    best.status = closed ? SolveStatus::kOptimal : SolveStatus::kFeasible;
+    best.lower_bound = std::max(0.0, std::min(bound, best.objective));
+    if (closed) best.lower_bound = best.objective;
+    best.message = closed ? "" : message;
+  } else {
+    best.status = closed ? SolveStatus::kInfeasible : SolveStatus::kUnknown;
+    best.lower_bound = closed ? std::numeric_limits<double>::infinity()
+                              : (std::isfinite(bound) ? std::max(0.0, bound) : 0.0);
+    best.message = closed ? "branch-and-bound proved that no selection satisfies the model"
+                          : (clock.interrupted() ? "interrupted without a solution"
+                                                 : "time limit reached without a solution");
+  }
+  best.set_statistic("nodes", nodes);
+  best.set_statistic("root_bound", everywhere);
+  best.set_statistic("lp_iterations", iterations);
+  best.set_statistic("strong_branchings", strong);
+  best.set_statistic("max_depth", depth + chain.levels);
+  best.set_statistic("time_first_incumbent", first);
+  best.set_statistic("time_best_incumbent", found);
+  best.set_statistic("time_to_proof", closed ? clock.elapsed() : -1.0);
+  best.set_statistic("orbital_levels", chain.levels);
+  best.set_statistic("symmetry_generators", static_cast<double>(chain.generators));
+  best.set_statistic("symmetry_seconds", chain.seconds);
+  best.options = {{"time_limit", std::to_string(options.time_limit_seconds)},
+                  {"incumbent_source", source}};
+  best.seconds = clock.elapsed();
+  return best;
+}
+
+}  // namespace
+
 Solution BranchAndBoundBackend::solve(const Instance& model, const SolverOptions& options) {
-  Search search(model, options);
-  return search.run();
+  const Deadline clock(options.time_limit_seconds, options.interrupt);
+  const OrbitalChain chain = orbital_chain(model, clock);
+  if (chain.regions.empty()) {
+    SolverOptions rest = options;
+    rest.time_limit_seconds = clock.remaining();
+    Search search(model, rest);
+    Solution s = search.run();
+    s.set_statistic("orbital_levels", 0);
+    s.set_statistic("symmetry_generators", 0);
+    s.set_statistic("symmetry_seconds", chain.seconds);
+    s.seconds = clock.elapsed();
+    return s;
+  }
+  return solve_orbital_regions(model, options, chain, clock);
 }
 
 }  // namespace osvp

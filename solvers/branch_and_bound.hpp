@@ -21,6 +21,11 @@
 //   rounding, the start solution) the proof explores the same nodes in any order, and DFS keeps
 //   one warm LP and no stored bases.
 // - Primal heuristics: LP rounding + greedy completion at the root and periodically.
+// - Symmetry: orbital branching at the top of the tree (solvers/symmetry.hpp finds the model's
+//   column automorphisms; the chain of regions is in the .cpp). Steiner triple covering has
+//   groups of order beyond 10^9, and without it stn81 was not proved in 30 minutes (6.5 M
+//   nodes); with it, in seconds. A model without symmetry pays one colour refinement (at most
+//   a few milliseconds on the view-planning models, none of which has a symmetry).
 // - Status: optimal when the search closes (bound = incumbent up to integrality), infeasible
 //   when it closes without an incumbent, otherwise feasible/unknown with the best bound over
 //   open nodes and pruned leaves.
