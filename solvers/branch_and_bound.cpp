@@ -746,6 +746,9 @@ struct OrbitalChain {
 
 constexpr std::int32_t kMaxOrbitalLevels = 32;
 constexpr double kSymmetrySeconds = 3.0;
+// Larger models are not searched for symmetry: on rail507 (63009 columns, many of them twins)
+// the first path alone, one refinement per twin, used the whole 3 s without a generator.
+constexpr std::int32_t kMaxSymmetryColumns = 10000;
 
 // Columns a row forces to one once `zero` columns are out (its other columns equal its demand).
 std::vector<char> forced_ones(const Instance& model, const std::vector<char>& zero) {
@@ -764,6 +767,7 @@ OrbitalChain orbital_chain(const Instance& model, const Deadline& clock) {
   const Deadline timer;
   OrbitalChain chain;
   const std::int32_t n = model.num_columns();
+  if (n > kMaxSymmetryColumns) return chain;
   std::vector<std::int32_t> colours(static_cast<std::size_t>(n), 0);  // 1: fixed to zero
   std::vector<char> zero(static_cast<std::size_t>(n), 0);
   std::vector<TrailEntry> zeros;
@@ -774,6 +778,7 @@ OrbitalChain orbital_chain(const Instance& model, const Deadline& clock) {
   for (std::int32_t level = 0; level < kMaxOrbitalLevels && !budget.expired(); ++level) {
     SymmetryOptions options;
     options.time_limit_seconds = budget.remaining();
+    options.interrupt = clock.interrupt_flag();
     const SymmetryGroup group = find_column_symmetries(model, colours, options);
     if (level == 0) chain.generators = static_cast<std::int64_t>(group.generators.size());
     if (group.generators.empty()) break;
@@ -814,10 +819,32 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
   Solution best;
   best.backend = "exact";
   best.seed = options.seed;
+  // The LP bound of the whole model holds in every region: the bound of regions not run. At
+  // most a fifth of the time, so that a large model still gets to its regions.
   SolverOptions whole = options;
-  whole.time_limit_seconds = clock.remaining();
-  const double everywhere = Search(model, whole).root_lp_bound();  // for regions not run
+  whole.time_limit_seconds = 0.2 * clock.remaining();
+  const double everywhere = Search(model, whole).root_lp_bound();
   bool have = false, closed = true;
+  if (options.initial_solution) {
+    CoverState state(model);
+    for (ColumnIndex j : *options.initial_solution)
+      if (j.value() >= 0 && j.value() < model.num_columns() && !state.is_selected(j))
+        state.select(j);
+    if (state.is_feasible()) {
+      best.columns = state.selected_columns();
+      best.objective = state.cost();
+      have = true;
+    }
+  }
+  if (!have) {  // an incumbent before any region, so that a time limit still returns one
+    CoverState state(model);
+    const GreedyResult g = complete_greedily(state, &clock);
+    if (g.feasible) {
+      best.columns = g.columns;
+      best.objective = g.cost;
+      have = true;
+    }
+  }
   double bound = std::numeric_limits<double>::infinity();
   double nodes = 0, iterations = 0, strong = 0, depth = 0, first = -1, found = -1;
   std::string message, source;

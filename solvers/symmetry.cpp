@@ -78,9 +78,11 @@ struct Partition {
 
 class Refiner {
  public:
-  explicit Refiner(const ModelGraph& g) : g_(g) {}
+  Refiner(const ModelGraph& g, const Deadline& clock) : g_(g), clock_(clock) {}
 
   // Splits cells by the hashed multiset of neighbour colours until the partition is stable.
+  // When the clock runs out it stops early and sets aborted(): the partition is then not
+  // stable, so nothing may be compared with it any more.
   void refine(Partition& p) {
     ++refinements_;
     const auto vertices = static_cast<std::size_t>(g_.vertices);
@@ -107,6 +109,10 @@ class Refiner {
       ++count;
       if (count == p.count) return;
       p.count = count;
+      if (clock_.expired()) {
+        aborted_ = true;
+        return;
+      }
     }
   }
 
@@ -116,9 +122,12 @@ class Refiner {
   }
 
   [[nodiscard]] std::int64_t refinements() const { return refinements_; }
+  [[nodiscard]] bool aborted() const { return aborted_; }
 
  private:
   const ModelGraph& g_;
+  const Deadline& clock_;
+  bool aborted_ = false;
   std::vector<std::pair<std::int32_t, std::uint64_t>> signature_;
   std::vector<std::int32_t> order_;
   std::int64_t refinements_ = 0;
@@ -210,11 +219,11 @@ class GeneratorSearch {
  public:
   GeneratorSearch(const Instance& model, std::span<const std::int32_t> colours,
                   const SymmetryOptions& options)
-      : graph_(model, colours),
-        refiner_(graph_),
+      : options_(options),
+        clock_(options.time_limit_seconds, options.interrupt),
+        graph_(model, colours),
+        refiner_(graph_, clock_),
         check_(model, colours),
-        options_(options),
-        clock_(options.time_limit_seconds),
         orbits_(graph_.n) {}
 
   SymmetryGroup run() {
@@ -223,8 +232,9 @@ class GeneratorSearch {
                   ? 0
                   : *std::max_element(graph_.initial.begin(), graph_.initial.end()) + 1;
     refiner_.refine(p);
-    // The first path.
+    // The first path. Without it no leaf can be compared: out of budget, no generators.
     for (;;) {
+      if (out_of_budget()) return result();
       const std::int32_t cell = first_column_cell(p);
       if (cell < 0) break;
       levels_.push_back(Level{p, cell, first_column_of(p, cell), cell_sizes(p)});
@@ -243,9 +253,16 @@ class GeneratorSearch {
         if (orbits_.find(w) == orbits_.find(level.vertex)) continue;
         Partition q = level.partition;
         refiner_.individualize(q, w);
-        descend(q, l);
+        if (!out_of_budget()) descend(q, l);
       }
     }
+    return result();
+  }
+
+ private:
+  // The generators found so far: each one verified, so they generate a subgroup even when the
+  // search stopped early.
+  SymmetryGroup result() {
     SymmetryGroup group;
     group.generators = std::move(generators_);
     group.complete = !out_of_budget();
@@ -256,7 +273,6 @@ class GeneratorSearch {
     return group;
   }
 
- private:
   struct Level {
     Partition partition;  // before this level's individualization
     std::int32_t cell = -1;
@@ -265,7 +281,8 @@ class GeneratorSearch {
   };
 
   [[nodiscard]] bool out_of_budget() const {
-    return refiner_.refinements() >= options_.max_refinements || clock_.expired();
+    return refiner_.aborted() || refiner_.refinements() >= options_.max_refinements ||
+           clock_.expired();
   }
 
   // The smallest colour of a column cell with more than one column, or -1.
@@ -299,6 +316,7 @@ class GeneratorSearch {
       if (q.colour[static_cast<std::size_t>(u)] != cell) continue;
       Partition r = q;
       refiner_.individualize(r, u);
+      if (out_of_budget()) return false;
       if (descend(r, l + 1)) return true;
     }
     return false;
@@ -319,11 +337,11 @@ class GeneratorSearch {
     return true;
   }
 
+  SymmetryOptions options_;
+  Deadline clock_;
   ModelGraph graph_;
   Refiner refiner_;
   AutomorphismCheck check_;
-  SymmetryOptions options_;
-  Deadline clock_;
   UnionFind orbits_;
   std::vector<Level> levels_;
   Partition leaf_;

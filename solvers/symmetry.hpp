@@ -26,6 +26,7 @@
 // search at all); the refinement is linear in the nonzeros per round.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -37,6 +38,7 @@ namespace osvp {
 struct SymmetryOptions {
   std::int64_t max_refinements = 20000;  // work budget of one generator search
   double time_limit_seconds = 2.0;
+  const std::atomic<bool>* interrupt = nullptr;  // Ctrl-C stops the search like its limit
 };
 
 struct SymmetryGroup {

@@ -630,8 +630,7 @@ LpStatus DualSimplex::solve(const LpSolveLimits& limits) {
   bool confirmed = false;
   for (;;) {
     if (iterations >= limits.max_iterations) return LpStatus::kIterationLimit;
-    if ((iterations & 15) == 15 && limits.deadline != nullptr && limits.deadline->expired())
-      return LpStatus::kTimeLimit;
+    if (limits.deadline != nullptr && limits.deadline->expired()) return LpStatus::kTimeLimit;
     if (std::isfinite(limits.cutoff) && (iterations & 7) == 7 &&
         safe_lower_bound() >= limits.cutoff)
       return LpStatus::kCutoff;
