@@ -191,8 +191,9 @@ TEST(TimeLimit, PlanHonoursThePerSolveLimit) {
     o.alpha = 8;
     o.solver = solver;
     o.optimal_probes = true;
-    // Long enough for the easy probe at beta 0 to find a plan, also when slowed by sanitizers.
-    o.time_limit_seconds = 0.3 * kSlowdown;
+    // Long enough for the easy probe at beta 0 to find a plan, also when slowed by sanitizers
+    // beside another test (0.3 s x 4 was not, once in a parallel sanitizer run).
+    o.time_limit_seconds = 0.6 * kSlowdown;
     const PlanResult plan = run_plan(o);
     ASSERT_TRUE(plan.search.has_value());
     for (const auto& p : plan.search->probes)
