@@ -207,7 +207,8 @@ void add_study_command(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--optimal-probes", a->optimal_probes, "solve every beta probe to optimality");
   cmd->add_flag("--no-evaluate", a->no_evaluate,
                 "skip the coverage proxies of mesh plans on their true mesh (eval_* columns)");
-  cmd->add_option("-j,--jobs", a->jobs, "runs in parallel (one process each)")->capture_default_str();
+  cmd->add_option("-j,--jobs", a->jobs, "runs in parallel (one process each)")
+      ->capture_default_str();
   cmd->add_option("--shard", a->shard,
                   "run shard K/N only: the (object, alpha) groups with group % N == K-1");
   cmd->add_option("-o,--out", a->out, "the CSV to write")->capture_default_str();
