@@ -1,8 +1,6 @@
 #include "solvers/symmetry.hpp"
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <numeric>
 #include <tuple>
 
@@ -240,7 +238,6 @@ class GeneratorSearch {
       levels_.push_back(Level{p, cell, first_column_of(p, cell), cell_sizes(p)});
       refiner_.individualize(p, levels_.back().vertex);
     }
-    leaf_ = p;
     leaf_sizes_ = cell_sizes(p);
     column_of_leaf_colour_.assign(static_cast<std::size_t>(p.count), -1);
     for (std::int32_t j = 0; j < graph_.n; ++j)
@@ -344,7 +341,6 @@ class GeneratorSearch {
   AutomorphismCheck check_;
   UnionFind orbits_;
   std::vector<Level> levels_;
-  Partition leaf_;
   std::vector<std::int32_t> leaf_sizes_, column_of_leaf_colour_;
   std::vector<std::vector<std::int32_t>> generators_;
 };
