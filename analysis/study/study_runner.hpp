@@ -13,8 +13,9 @@
 // thread. A run process is single-threaded, so its own forks are safe. It also isolates the
 // libraries that are not safe to run twice at once in one process (CBC, coin-or/Cbc#332;
 // Ipopt with MUMPS, coin-or/Ipopt#733), so runs of every back end go side by side, and a run's
-// memory is returned when it ends. The cost, a fork per run, is a millisecond beside runs of
-// tenths of seconds and more.
+// memory is returned when it ends. The cost is a fork per run: measured, 20 greedy runs on
+// scp41 take 0.06 s with two run processes (0.07 s in-process), a few milliseconds per run at
+// most, beside runs of tenths of seconds and more.
 //
 // Scheduling: the first run in grid order that can start. A matched baseline can start when
 // its ours run is done (ours runs come first in each group, so they are taken first).
