@@ -105,6 +105,16 @@ struct Node {
   std::int32_t depth = 0;
 };
 
+// Why a search ended before closing its tree, with or without a solution in hand.
+std::string why_unfinished(const Deadline& clock, const SolverOptions& options, bool has_solution) {
+  if (!has_solution)
+    return clock.interrupted() ? "interrupted without a solution"
+                               : "time limit reached without a solution";
+  return clock.interrupted()              ? "interrupted"
+         : options.stop_at_first_solution ? "stopped at the first solution"
+                                          : "time limit reached";
+}
+
 class Search {
  public:
   // `root_fixings`: columns fixed at the root (a region of the orbital branching, below).
@@ -693,10 +703,7 @@ Solution Search::run() {
     s.lower_bound = std::max(0.0, std::min(global_bound, incumbent_cost_));
     s.status = closed ? SolveStatus::kOptimal : SolveStatus::kFeasible;
     if (closed) s.lower_bound = std::max(s.lower_bound, std::min(leaf_bound_, incumbent_cost_));
-    if (!closed)
-      s.message = clock_.interrupted()              ? "interrupted"
-                  : options_.stop_at_first_solution ? "stopped at the first solution"
-                                                    : "time limit reached";
+    if (!closed) s.message = why_unfinished(clock_, options_, true);
   } else if (closed) {
     s.status = SolveStatus::kInfeasible;
     s.lower_bound = std::numeric_limits<double>::infinity();
@@ -704,8 +711,7 @@ Solution Search::run() {
   } else {
     s.status = SolveStatus::kUnknown;
     s.lower_bound = std::isfinite(global_bound) ? std::max(0.0, global_bound) : 0.0;
-    s.message = clock_.interrupted() ? "interrupted without a solution"
-                                     : "time limit reached without a solution";
+    s.message = why_unfinished(clock_, options_, false);
   }
   s.set_statistic("nodes", static_cast<double>(nodes_));
   s.set_statistic("root_bound", root_bound_);
@@ -852,10 +858,7 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
     if (clock.expired() || (options.stop_at_first_solution && have)) {
       closed = false;
       bound = std::min(bound, everywhere);
-      if (message.empty())
-        message = clock.interrupted()              ? "interrupted"
-                  : options.stop_at_first_solution ? "stopped at the first solution"
-                                                   : "time limit reached";
+      if (message.empty()) message = why_unfinished(clock, options, true);
       break;
     }
     SolverOptions sub = options;
@@ -895,8 +898,7 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
     best.lower_bound = closed ? std::numeric_limits<double>::infinity()
                               : (std::isfinite(bound) ? std::max(0.0, bound) : 0.0);
     best.message = closed ? "branch-and-bound proved that no selection satisfies the model"
-                          : (clock.interrupted() ? "interrupted without a solution"
-                                                 : "time limit reached without a solution");
+                          : why_unfinished(clock, options, false);
   }
   best.set_statistic("nodes", nodes);
   best.set_statistic("root_bound", everywhere);
