@@ -51,12 +51,15 @@ find_package(PNG REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
 
-# Version and commit recorded in every output.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE OSVP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT OSVP_GIT_COMMIT)
-  set(OSVP_GIT_COMMIT "unknown")
-endif()
+# Version and commit recorded in every output: the commit header is regenerated at every build
+# (cmake/git_commit.cmake), so it names the commit the binaries were built from.
+set(OSVP_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(OSVP_GIT_COMMIT_HEADER ${OSVP_GENERATED_DIR}/osvp_git_commit.hpp)
+set(OSVP_GIT_COMMIT_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DOUTPUT=${OSVP_GIT_COMMIT_HEADER} -P ${CMAKE_SOURCE_DIR}/cmake/git_commit.cmake)
+execute_process(COMMAND ${OSVP_GIT_COMMIT_COMMAND})
+add_custom_target(osvp_git_commit COMMAND ${OSVP_GIT_COMMIT_COMMAND}
+                  BYPRODUCTS ${OSVP_GIT_COMMIT_HEADER} VERBATIM)
 
 # Every target includes headers by their path from the repository root ("solvers/greedy.hpp").
 include_directories(${CMAKE_SOURCE_DIR})

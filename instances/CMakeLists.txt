@@ -29,9 +29,9 @@ add_library(osvp_instances STATIC
   visibility/visibility_rays.cpp
   visibility/visibility_reference.cpp
 )
-target_compile_definitions(osvp_instances PRIVATE
-  OSVP_VERSION="${PROJECT_VERSION}" OSVP_GIT_COMMIT="${OSVP_GIT_COMMIT}")
-target_include_directories(osvp_instances PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_compile_definitions(osvp_instances PRIVATE OSVP_VERSION="${PROJECT_VERSION}")
+add_dependencies(osvp_instances osvp_git_commit)
+target_include_directories(osvp_instances PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OSVP_GENERATED_DIR})
 target_link_libraries(osvp_instances PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
 # The visibility stage (mesh -> voxels -> views -> visibility): assimp, OctoMap, NLopt, threads.
 target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt Threads::Threads)

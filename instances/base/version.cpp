@@ -1,10 +1,9 @@
 #include "instances/base/version.hpp"
 
+#include "osvp_git_commit.hpp"  // generated at build time by cmake/git_commit.cmake
+
 #ifndef OSVP_VERSION
 #define OSVP_VERSION "0.0.0"
-#endif
-#ifndef OSVP_GIT_COMMIT
-#define OSVP_GIT_COMMIT "unknown"
 #endif
 
 namespace osvp {
