@@ -166,7 +166,55 @@ void CoverState::update_conflicts_on_deselect(ColumnIndex j) {
   }
 }
 
-void CoverState::select(ColumnIndex j) {
+void CoverState::cover_row_once_more(RowIndex i) {
+  const Instance& in = *instance_;
+  const std::int32_t d = in.demand[i];
+  const std::int32_t c = coverage_[i]++;
+  const std::int64_t w = weight_[i];
+  if (c < d) {
+    --total_deficit_;
+    weighted_deficit_ -= w;
+    if (c + 1 == d) {  // row becomes satisfied: no column gains from it any more
+      for (ColumnIndex k : in.matrix.columns_of(i)) {
+        gain_[k] -= w;
+        changed_[k] = 1;
+      }
+      mark_satisfied(i);
+    }
+  } else if (c == d) {  // row becomes over-covered: removing any one column no longer hurts it
+    for (ColumnIndex k : in.matrix.columns_of(i)) {
+      loss_[k] -= w;
+      changed_[k] = 1;
+      if (selected_[k]) note_removal_change(k);
+    }
+  }
+}
+
+void CoverState::cover_row_once_less(RowIndex i) {
+  const Instance& in = *instance_;
+  const std::int32_t d = in.demand[i];
+  const std::int32_t c = coverage_[i]--;
+  const std::int64_t w = weight_[i];
+  if (c <= d) {
+    ++total_deficit_;
+    weighted_deficit_ += w;
+    if (c == d) {  // row becomes unsatisfied
+      for (ColumnIndex k : in.matrix.columns_of(i)) {
+        gain_[k] += w;
+        changed_[k] = 1;
+      }
+      mark_unsatisfied(i);
+    }
+  } else if (c == d + 1) {  // row becomes critical again
+    for (ColumnIndex k : in.matrix.columns_of(i)) {
+      loss_[k] += w;
+      changed_[k] = 1;
+      if (selected_[k]) note_removal_change(k);
+    }
+  }
+}
+
+void CoverState::add_to_selection(ColumnIndex j) {
   const Instance& in = *instance_;
   selected_[j] = 1;
   selection_position_[j] = static_cast<std::int32_t>(selection_.size());
@@ -175,32 +223,9 @@ void CoverState::select(ColumnIndex j) {
   ++num_selected_;
   cost_ += in.cost[j];
   if (in.is_fixed(j)) ++fixed_selected_;
-  for (RowIndex i : in.matrix.rows_of(j)) {
-    const std::int32_t d = in.demand[i];
-    const std::int32_t c = coverage_[i]++;
-    const std::int64_t w = weight_[i];
-    if (c < d) {
-      --total_deficit_;
-      weighted_deficit_ -= w;
-      if (c + 1 == d) {  // row becomes satisfied: no column gains from it any more
-        for (ColumnIndex k : in.matrix.columns_of(i)) {
-          gain_[k] -= w;
-          changed_[k] = 1;
-        }
-        mark_satisfied(i);
-      }
-    } else if (c == d) {  // row becomes over-covered: removing any one column no longer hurts it
-      for (ColumnIndex k : in.matrix.columns_of(i)) {
-        loss_[k] -= w;
-        changed_[k] = 1;
-        if (selected_[k]) note_removal_change(k);
-      }
-    }
-  }
-  update_conflicts_on_select(j);
 }
 
-void CoverState::deselect(ColumnIndex j) {
+void CoverState::remove_from_selection(ColumnIndex j) {
   const Instance& in = *instance_;
   selected_[j] = 0;
   const std::int32_t p = selection_position_[j];
@@ -213,30 +238,40 @@ void CoverState::deselect(ColumnIndex j) {
   --num_selected_;
   cost_ -= in.cost[j];
   if (in.is_fixed(j)) --fixed_selected_;
-  for (RowIndex i : in.matrix.rows_of(j)) {
-    const std::int32_t d = in.demand[i];
-    const std::int32_t c = coverage_[i]--;
-    const std::int64_t w = weight_[i];
-    if (c <= d) {
-      ++total_deficit_;
-      weighted_deficit_ += w;
-      if (c == d) {  // row becomes unsatisfied
-        for (ColumnIndex k : in.matrix.columns_of(i)) {
-          gain_[k] += w;
-          changed_[k] = 1;
-        }
-        mark_unsatisfied(i);
-      }
-    } else if (c == d + 1) {  // row becomes critical again
-      for (ColumnIndex k : in.matrix.columns_of(i)) {
-        loss_[k] += w;
-        changed_[k] = 1;
-        if (selected_[k]) note_removal_change(k);
-      }
-    }
-  }
+}
+
+void CoverState::select(ColumnIndex j) {
+  add_to_selection(j);
+  for (RowIndex i : instance_->matrix.rows_of(j)) cover_row_once_more(i);
+  update_conflicts_on_select(j);
+}
+
+void CoverState::deselect(ColumnIndex j) {
+  remove_from_selection(j);
+  for (RowIndex i : instance_->matrix.rows_of(j)) cover_row_once_less(i);
   update_conflicts_on_deselect(j);
   if (num_selected_ == 0) cost_ = 0.0;  // no drift from repeated float additions
+}
+
+void CoverState::swap(ColumnIndex out, ColumnIndex in) {
+  remove_from_selection(out);
+  update_conflicts_on_deselect(out);  // before `in` counts as selected: (out, in) is no violation
+  add_to_selection(in);
+  // Both row lists are sorted: one merge pass, and the rows of both keep their coverage.
+  const std::span<const RowIndex> rows_out = instance_->matrix.rows_of(out);
+  const std::span<const RowIndex> rows_in = instance_->matrix.rows_of(in);
+  std::size_t a = 0, b = 0;
+  while (a < rows_out.size() || b < rows_in.size()) {
+    if (b == rows_in.size() || (a < rows_out.size() && rows_out[a] < rows_in[b])) {
+      cover_row_once_less(rows_out[a++]);
+    } else if (a == rows_out.size() || rows_in[b] < rows_out[a]) {
+      cover_row_once_more(rows_in[b++]);
+    } else {
+      ++a;
+      ++b;
+    }
+  }
+  update_conflicts_on_select(in);
 }
 
 void CoverState::add_weight(RowIndex i, std::int64_t delta) {

@@ -45,6 +45,10 @@ class CoverState {
   void select(ColumnIndex j);
   void deselect(ColumnIndex j);
   void flip(ColumnIndex j) { is_selected(j) ? deselect(j) : select(j); }
+  // deselect(out) and select(in) in one pass (the same state, selection() in the same order):
+  // the rows of both columns keep their coverage and are not touched, which saves most of a
+  // swap between two views that see much the same surface.
+  void swap(ColumnIndex out, ColumnIndex in);
   // Deselects everything (fixed columns too); row and conflict weights are kept, every
   // configuration flag is set.
   void clear();
@@ -135,6 +139,10 @@ class CoverState {
   void mark_satisfied(RowIndex i);
   void mark_violated(std::int32_t conflict);
   void mark_unviolated(std::int32_t conflict);
+  void add_to_selection(ColumnIndex j);
+  void remove_from_selection(ColumnIndex j);
+  void cover_row_once_more(RowIndex i);
+  void cover_row_once_less(RowIndex i);
   void update_conflicts_on_select(ColumnIndex j);
   void update_conflicts_on_deselect(ColumnIndex j);
   void note_removal_change(ColumnIndex j) {

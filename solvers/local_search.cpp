@@ -67,9 +67,7 @@ class WeightedSearch : SearchRun {
     while (!stopped(kClockInterval)) {
       ++moves_;
       step();
-#ifndef NDEBUG
-      if (moves_ % 1024 == 0) state_.check_consistency();
-#endif
+      if (consistency_check_due()) state_.check_consistency();
     }
     return result();
   }
@@ -160,9 +158,7 @@ class WeightedSearch : SearchRun {
   }
 
   // --- candidate choice ---------------------------------------------------------------------
-  bool fits_now(ColumnIndex j) const {
-    return beats_best(state_.cost() + in_.cost[j]);
-  }
+  bool fits_now(ColumnIndex j) const { return beats_best(state_.cost() + in_.cost[j]); }
 
   // Best unselected column of row r by add ratio; prefers columns whose configuration changed,
   // then the oldest timestamp.

@@ -82,6 +82,14 @@ struct LocalSearchOptions {
   double target_objective = -std::numeric_limits<double>::infinity();
   int verbosity = 0;  // 2: every improvement on stderr
   LocalSearchMethod method = LocalSearchMethod::kAuto;
+  // > 0: every this many moves, recompute the incremental state (CoverState and the swap search's
+  // pair interactions) from scratch and throw std::logic_error on a difference. The full check
+  // costs far more than a move, so only debug builds do it by default; tests set it to 1.
+#ifdef NDEBUG
+  std::int64_t consistency_check_interval = 0;
+#else
+  std::int64_t consistency_check_interval = 256;
+#endif
 };
 
 struct LocalSearchResult {

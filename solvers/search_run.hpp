@@ -86,6 +86,11 @@ class SearchRun {
     return true;
   }
 
+  [[nodiscard]] bool consistency_check_due() const {
+    return options_.consistency_check_interval > 0 &&
+           moves_ % options_.consistency_check_interval == 0;
+  }
+
   // True when a selection containing j could still be cheaper than the best.
   [[nodiscard]] bool could_fit(ColumnIndex j) const {
     return !best_ || fixed_cost_ + in_.cost[j] < best_cost_ - tolerance_;

@@ -19,6 +19,27 @@ constexpr std::uint64_t kTenureSpread = 3;
 constexpr std::int64_t kRestartAfter = 2000;     // moves without a new best before a restart
 constexpr std::int64_t kConflictWeightStep = 2;  // breakout raise of a violated conflict
 
+// max over v of score[v] + pair[v], and of score[v] + pair[v] + tabu[v]: the inner loop of the
+// move choice (|S| + 1 blocks of n columns per move). 64-bit maxima vectorize only from AVX2 on
+// (SSE2, the x86-64 baseline, has no 64-bit compare), so on x86-64 the function is compiled for
+// AVX-512, AVX2 and the baseline and the loader picks the best the machine has; integer maxima
+// are exact, so every version returns the same bits.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void max_of_sums(const std::int64_t* score, const std::int64_t* tabu, const std::int64_t* pair,
+                 std::size_t n, std::int64_t& any, std::int64_t& free) {
+  std::int64_t a = any, f = free;
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::int64_t s = score[v] + pair[v];
+    a = s > a ? s : a;
+    const std::int64_t t = s + tabu[v];
+    f = t > f ? t : f;
+  }
+  any = a;
+  free = f;
+}
+
 // One move: remove `out`, add `in`, or both (a swap).
 struct Move {
   std::optional<ColumnIndex> out, in;
@@ -51,10 +72,11 @@ class PairInteractions {
   // Call right after CoverState::select(j) / deselect(j).
   void after_select(ColumnIndex j) {
     const Instance& in = state_.instance();
+    // j's own entries are recomputed by refresh(j) below, so the shifts skip them.
     for (RowIndex i : in.matrix.rows_of(j)) {
       const std::int32_t c = state_.coverage(i), d = in.demand[i];
-      if (c == d) shift_row(i, state_.weight(i));       // became exactly covered
-      if (c == d + 1) shift_row(i, -state_.weight(i));  // was exactly covered
+      if (c == d) shift_row(i, state_.weight(i), j);       // became exactly covered
+      if (c == d + 1) shift_row(i, -state_.weight(i), j);  // was exactly covered
     }
     refresh(j);
   }
@@ -62,9 +84,34 @@ class PairInteractions {
     const Instance& in = state_.instance();
     for (RowIndex i : in.matrix.rows_of(j)) {
       const std::int32_t c = state_.coverage(i), d = in.demand[i];
-      if (c == d) shift_row(i, state_.weight(i));
-      if (c == d - 1) shift_row(i, -state_.weight(i));
+      if (c == d) shift_row(i, state_.weight(i), j);
+      if (c == d - 1) shift_row(i, -state_.weight(i), j);
     }
+  }
+  // Call right after CoverState::swap(out, in). Only the rows of one of the two change coverage;
+  // the entries of `out` are no longer kept, those of `in` are recomputed.
+  void after_swap(ColumnIndex out, ColumnIndex in) {
+    const Instance& instance = state_.instance();
+    const std::span<const RowIndex> rows_out = instance.matrix.rows_of(out);
+    const std::span<const RowIndex> rows_in = instance.matrix.rows_of(in);
+    std::size_t a = 0, b = 0;
+    while (a < rows_out.size() || b < rows_in.size()) {
+      if (b == rows_in.size() || (a < rows_out.size() && rows_out[a] < rows_in[b])) {
+        const RowIndex i = rows_out[a++];
+        const std::int32_t c = state_.coverage(i), d = instance.demand[i];
+        if (c == d) shift_row(i, state_.weight(i), in);
+        if (c == d - 1) shift_row(i, -state_.weight(i), in);
+      } else if (a == rows_out.size() || rows_in[b] < rows_out[a]) {
+        const RowIndex i = rows_in[b++];
+        const std::int32_t c = state_.coverage(i), d = instance.demand[i];
+        if (c == d) shift_row(i, state_.weight(i), in);
+        if (c == d + 1) shift_row(i, -state_.weight(i), in);
+      } else {
+        ++a;
+        ++b;
+      }
+    }
+    refresh(in);
   }
   // Call after CoverState::add_conflict_weight(conflict, delta).
   void after_conflict_weight(std::int32_t conflict, std::int64_t delta) {
@@ -92,11 +139,12 @@ class PairInteractions {
     std::copy(scratch_.begin(), scratch_.end(),
               value_.begin() + static_cast<std::ptrdiff_t>(offset(u)));
   }
-  // Row i entered (delta = w_i) or left (delta = -w_i) the exactly covered rows.
-  void shift_row(RowIndex i, std::int64_t delta) {
+  // Row i entered (delta = w_i) or left (delta = -w_i) the exactly covered rows; the entries of
+  // the selected columns of i but `skip` change by delta on i's columns.
+  void shift_row(RowIndex i, std::int64_t delta, ColumnIndex skip) {
     const std::span<const ColumnIndex> columns = state_.instance().matrix.columns_of(i);
     for (ColumnIndex k : columns) {
-      if (!state_.is_selected(k)) continue;
+      if (!state_.is_selected(k) || k == skip) continue;
       std::int64_t* row = &value_[offset(k)];
       for (ColumnIndex v : columns) row[v.value()] += delta;
     }
@@ -122,12 +170,10 @@ class SwapSearch : SearchRun {
     while (!stopped(kClockInterval)) {
       ++moves_;
       step();
-#ifndef NDEBUG
-      if (moves_ % 256 == 0) {
+      if (consistency_check_due()) {
         state_.check_consistency();
         pairs_.check_consistency();
       }
-#endif
     }
     return result();
   }
@@ -235,18 +281,23 @@ class SwapSearch : SearchRun {
   }
 
   static constexpr std::int64_t kNoScore = std::numeric_limits<std::int64_t>::min();
+  // Marks a column that may not enter (in entering_score_) or a tabu entry (in entering_tabu_):
+  // far below any real score (|score| <= penalty, well under 2^58) yet far from overflow when
+  // added to one, so the scoring loops need no branch; a block best below kAbsentBelow is none.
+  static constexpr std::int64_t kAbsent = -(std::int64_t{1} << 60);
+  static constexpr std::int64_t kAbsentBelow = -(std::int64_t{1} << 59);
 
   // The moves of one step. Block 0 holds the adds, block b >= 1 the removal of leaving[b - 1]
-  // (slot -1) and its swaps (slot k for the k-th entering column).
+  // (slot -1) and its swaps (slot v for entering column v).
   struct MoveBlocks {
-    std::vector<ColumnIndex> entering, leaving;
+    std::vector<ColumnIndex> leaving;
     std::vector<std::int64_t> best_any, best_free;  // per block; kNoScore: none (that is free)
 
     [[nodiscard]] Move move(std::size_t b, std::int64_t slot, std::int64_t score) const {
       Move m;
       m.score = score;
       if (b > 0) m.out = leaving[b - 1];
-      if (slot >= 0) m.in = entering[static_cast<std::size_t>(slot)];
+      if (slot >= 0) m.in = ColumnIndex(static_cast<std::int32_t>(slot));
       return m;
     }
   };
@@ -265,19 +316,28 @@ class SwapSearch : SearchRun {
             leave_after_[u] >= moves_};
   }
 
-  // Calls f(k, score, free_score) for every entering column k of a block: the score of adding it
-  // (block 0) or swapping it in, kNoScore when it does not fit under the budget, and free_score
-  // the same but kNoScore for a tabu move.
-  template <class F>
-  void score_block(const BlockInput& in, F&& f) const {
-    const std::size_t e = blocks_.entering.size();
+  // The best score of a block's entering moves, with and without the tabu ones (kNoScore: none).
+  // When every entering column fits under the budget (always in the unicost case) this is two
+  // maxima over dense arrays indexed by column, which the compiler vectorizes; the scores of the
+  // columns that cannot enter are kAbsent-low and drop out below kAbsentBelow.
+  void best_entering_scores(const BlockInput& in, std::int64_t& best_any,
+                            std::int64_t& best_free) const {
+    best_any = best_free = kNoScore;
     if (!(min_entering_cost_ < in.budget)) return;  // nothing fits
-    const bool all_fit = max_entering_cost_ < in.budget;
-    for (std::size_t k = 0; k < e; ++k) {
-      const std::int64_t s = in.leave + entering_score_[k] + in.pair[entering_index_[k]];
-      const std::int64_t fitting = all_fit || entering_cost_[k] < in.budget ? s : kNoScore;
-      f(k, fitting, in.out_tabu || entering_tabu_[k] ? kNoScore : fitting);
+    std::int64_t any = kAbsent, free = kAbsent;
+    const std::size_t n = entering_score_.size();
+    if (max_entering_cost_ < in.budget) {
+      max_of_sums(entering_score_.data(), entering_tabu_.data(), in.pair, n, any, free);
+    } else {
+      for (std::size_t v = 0; v < n; ++v) {
+        if (!(in_.cost[ColumnIndex(static_cast<std::int32_t>(v))] < in.budget)) continue;
+        const std::int64_t s = entering_score_[v] + in.pair[v];
+        any = std::max(any, s);
+        free = std::max(free, s + entering_tabu_[v]);
+      }
     }
+    if (any >= kAbsentBelow) best_any = in.leave + any;
+    if (free >= kAbsentBelow && !in.out_tabu) best_free = in.leave + free;
   }
 
   // The entering and leaving columns and every block's best scores.
@@ -290,12 +350,12 @@ class SwapSearch : SearchRun {
     blocks_.best_free.clear();
     for (std::size_t b = 0; b <= blocks_.leaving.size(); ++b) {
       const BlockInput in = block_input(b);
-      std::int64_t best_any = b > 0 ? in.leave : kNoScore;
-      std::int64_t best_free = b > 0 && !in.out_tabu ? in.leave : kNoScore;
-      score_block(in, [&](std::size_t, std::int64_t score, std::int64_t free) {
-        best_any = std::max(best_any, score);
-        best_free = std::max(best_free, free);
-      });
+      std::int64_t best_any = kNoScore, best_free = kNoScore;
+      best_entering_scores(in, best_any, best_free);
+      if (b > 0) {
+        best_any = std::max(best_any, in.leave);
+        if (!in.out_tabu) best_free = std::max(best_free, in.leave);
+      }
       blocks_.best_any.push_back(best_any);
       blocks_.best_free.push_back(best_free);
     }
@@ -310,9 +370,13 @@ class SwapSearch : SearchRun {
       if (block_best[b] != target) continue;
       const BlockInput in = block_input(b);
       if (b > 0 && in.leave == target && (any || !in.out_tabu)) f(b, -1);
-      score_block(in, [&](std::size_t k, std::int64_t score, std::int64_t free) {
-        if ((any ? score : free) == target) f(b, static_cast<std::int64_t>(k));
-      });
+      if (!any && in.out_tabu) continue;
+      const std::int64_t wanted = target - in.leave;  // entering score + pair interaction
+      for (std::size_t v = 0; v < entering_score_.size(); ++v) {
+        const std::int64_t s = entering_score_[v] + in.pair[v] + (any ? 0 : entering_tabu_[v]);
+        if (s == wanted && in_.cost[ColumnIndex(static_cast<std::int32_t>(v))] < in.budget)
+          f(b, static_cast<std::int64_t>(v));
+      }
     }
   }
 
@@ -323,23 +387,20 @@ class SwapSearch : SearchRun {
     return best_cost_ - tolerance_ - base;
   }
 
-  // The unselected columns that may enter (not forbidden, not alone over the best cost), with
-  // their add score, cost and tabu flag of this step in contiguous arrays.
+  // Per column, dense: the add score of this step if the column may enter (unselected, not
+  // forbidden, not alone over the best cost), else kAbsent; kAbsent in entering_tabu_ if it is
+  // tabu, else 0; and the cost range of the entering columns.
   void collect_entering() {
-    blocks_.entering.clear();
-    entering_index_.clear();
-    entering_score_.clear();
-    entering_cost_.clear();
-    entering_tabu_.clear();
+    const auto n = static_cast<std::size_t>(in_.num_columns());
+    entering_score_.assign(n, kAbsent);
+    entering_tabu_.assign(n, 0);
     min_entering_cost_ = std::numeric_limits<double>::infinity();
     max_entering_cost_ = -std::numeric_limits<double>::infinity();
     for (ColumnIndex v : index_range<ColumnIndex>(in_.num_columns())) {
       if (state_.is_selected(v) || forbidden_[v] || !could_fit(v)) continue;
-      blocks_.entering.push_back(v);
-      entering_index_.push_back(v.value());
-      entering_score_.push_back(state_.add_score(v));
-      entering_cost_.push_back(in_.cost[v]);
-      entering_tabu_.push_back(enter_after_[v] >= moves_ ? 1 : 0);
+      const auto k = static_cast<std::size_t>(v.value());
+      entering_score_[k] = state_.add_score(v);
+      if (enter_after_[v] >= moves_) entering_tabu_[k] = kAbsent;
       min_entering_cost_ = std::min(min_entering_cost_, in_.cost[v]);
       max_entering_cost_ = std::max(max_entering_cost_, in_.cost[v]);
     }
@@ -365,13 +426,24 @@ class SwapSearch : SearchRun {
   }
 
   // --- applying moves -----------------------------------------------------------------------
-  std::int64_t tenure() {
-    return kTenure + static_cast<std::int64_t>(rng_.below(kTenureSpread));
-  }
+  std::int64_t tenure() { return kTenure + static_cast<std::int64_t>(rng_.below(kTenureSpread)); }
 
   void apply(const Move& m) {
+    if (m.out && m.in) {
+      swap(*m.out, *m.in);
+      return;
+    }
     if (m.out) remove(*m.out);
     if (m.in) add(*m.in);
+  }
+
+  // remove(out) then add(in), in one pass over their rows.
+  void swap(ColumnIndex out, ColumnIndex in) {
+    state_.swap(out, in);
+    pairs_.after_swap(out, in);
+    enter_after_[out] = moves_ + tenure();
+    leave_after_[in] = moves_ + tenure();
+    flips_ += 2;
   }
 
   void add(ColumnIndex j) {
@@ -415,10 +487,8 @@ class SwapSearch : SearchRun {
   ColumnVector<std::int64_t> enter_after_;  // a removed column may not enter up to this move
   ColumnVector<std::int64_t> leave_after_;  // an added column may not leave up to this move
   MoveBlocks blocks_;
-  std::vector<std::int32_t> entering_index_;  // column numbers of blocks_.entering
-  std::vector<std::int64_t> entering_score_;  // add scores
-  std::vector<double> entering_cost_;
-  std::vector<std::uint8_t> entering_tabu_;
+  std::vector<std::int64_t> entering_score_;  // per column: add score, or kAbsent
+  std::vector<std::int64_t> entering_tabu_;   // per column: kAbsent if tabu, else 0
   double min_entering_cost_ = 0, max_entering_cost_ = 0;
   std::vector<std::int64_t> zeros_;  // the pair interactions of an add: none
   PairInteractions pairs_;

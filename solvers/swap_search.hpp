@@ -19,10 +19,16 @@
 //   interaction of u and v (CoverState::swap_interactions: the weights of the rows they share
 //   that are exactly covered, and their own conflict). The interactions of every selected u are
 //   kept across flips (PairInteractions in the .cpp: a flip changes them only through the rows
-//   whose coverage crosses demand), so pricing all O(|S| * n) moves is a few array passes;
-//   about 15 microseconds of CPU per move on knot1 alpha 5 (|S| = 35, 800 rows after presolve;
-//   before, recomputing every u's interactions per move took a third of the profile, and
-//   choosing the best move on the fly, a compare and a random draw per tie, another half).
+//   whose coverage crosses demand), so pricing all O(|S| * n) moves is a few array passes over
+//   dense per-column arrays (a column that may not enter scores far below any real move, so the
+//   loops have no branch; the 64-bit maxima are compiled for AVX-512, AVX2 and the baseline and
+//   chosen at load time, the same bits on every machine).
+// - A swap is applied in one pass (CoverState::swap): the two views of a swap mostly see the
+//   same surface, and the rows of both keep their coverage, so they are skipped in the state and
+//   in the pair interactions. Measured with a move budget (same bits before and after), knot1
+//   alpha 5 (|S| = 35, 810 rows after presolve): 47 000 moves per second of CPU before the dense
+//   pricing, 63 000 with it, 107 000 with the one-pass swap; 8 view models from 52 000-91 000 to
+//   103 000-253 000 (benchmarks/local_search_views_benchmark.cpp --move-budget 6000 --seeds 10).
 // - Breakout (Morris 1993) / guided local search: make the best move (ties at random) if it
 //   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows by 1 and of
 //   the violated conflicts by kConflictWeightStep = 2, and make it anyway if it keeps the
@@ -46,8 +52,10 @@
 //   moves: 3 runs never reach the optimum without, none with, the last after 9805 moves).
 //   Shorter intervals (600, 1000) or restarting before the first solution measured no better;
 //   neither did weight smoothing, resetting the weights at each new best, a focused
-//   neighbourhood (only columns of unsatisfied rows enter), conflicts kept hard (far worse), or
-//   a slack above the bound (far worse).
+//   neighbourhood (only columns of unsatisfied rows enter), conflicts kept hard (far worse), a
+//   slack above the bound (far worse), or restarting from the best selection less 1-3 random
+//   columns (4 hardest instances, 100 seeds, 7000 moves: 386 of 400 runs optimal, random
+//   restarts 383).
 //
 // Determinism: random draws only from instances/base/random.hpp with the seed, the clock only
 // stops the search (read every 16 moves), so a move budget gives the same bits on every run.

@@ -33,6 +33,49 @@ TEST(CoverState, MatchesRecomputationAfterRandomFlipsAndWeightChanges) {
   }
 }
 
+// swap(out, in) is a shortcut for deselect(out) + select(in): the same state, down to the order
+// of selection() and of the violated conflicts, which the swap search's tie-breaking reads.
+TEST(CoverState, SwapEqualsDeselectThenSelect) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Instance in = testing::random_instance(
+        seed, {.rows = 30, .columns = 16, .density = 0.35, .max_demand = 3, .conflicts = 14});
+    CoverState fused(in), stepwise(in);
+    Random rng(seed * 104729);
+    const auto column = [&] {
+      return ColumnIndex(
+          static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(in.num_columns()))));
+    };
+    int swaps = 0;
+    for (int move = 0; move < 400; ++move) {
+      const ColumnIndex out = column(), add = column();
+      if (fused.is_selected(out) && !fused.is_selected(add)) {
+        fused.swap(out, add);
+        stepwise.deselect(out);
+        stepwise.select(add);
+        ++swaps;
+      } else if (rng.below(4) == 0 && !in.conflicts.empty()) {
+        const auto e = static_cast<std::int32_t>(rng.below(in.conflicts.size()));
+        fused.add_conflict_weight(e, 2);
+        stepwise.add_conflict_weight(e, 2);
+      } else {
+        fused.flip(out);
+        stepwise.flip(out);
+      }
+      ASSERT_NO_THROW(fused.check_consistency()) << "seed " << seed << " move " << move;
+      ASSERT_EQ(fused.selection(), stepwise.selection()) << "seed " << seed << " move " << move;
+      ASSERT_EQ(fused.violated_conflict_list(), stepwise.violated_conflict_list());
+      ASSERT_EQ(fused.penalty(), stepwise.penalty());
+      ASSERT_EQ(fused.cost(), stepwise.cost());
+      for (ColumnIndex j : index_range<ColumnIndex>(in.num_columns())) {
+        ASSERT_EQ(fused.gain(j), stepwise.gain(j));
+        ASSERT_EQ(fused.loss(j), stepwise.loss(j));
+        ASSERT_EQ(fused.conflict_penalty(j), stepwise.conflict_penalty(j));
+      }
+    }
+    EXPECT_GT(swaps, 20) << "seed " << seed;  // the case under test really happens
+  }
+}
+
 TEST(CoverState, GainLossAndFeasibilityOnTheSmallInstance) {
   const Instance in = read_instance(testing::source_path("tests/data/small-multicover.osvp"));
   CoverState state(in);

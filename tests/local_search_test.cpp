@@ -320,6 +320,43 @@ TEST(LocalSearch, ReachesTheProvedOptimumOnABuiltinShapeViewPlanningModel) {
   }
 }
 
+// Both searches verify their whole incremental state (CoverState, and the swap search's pair
+// interactions kept across flips and fused swaps) against a recomputation after every move, on
+// multi-cover models with conflicts and fixed columns and on view-planning stand-ins; what they
+// return passes the checker.
+TEST(LocalSearch, IncrementalStateEqualsARecomputationAfterEveryMove) {
+  std::vector<Instance> models;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Instance in = testing::random_instance(
+        seed, {.rows = 30, .columns = 18, .density = 0.3, .max_demand = 3, .conflicts = 12});
+    if (seed % 3 == 0) in.fixed_columns = {ColumnIndex(static_cast<std::int32_t>(seed % 18))};
+    models.push_back(std::move(in));
+  }
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    models.push_back(testing::view_planning_stand_in({.seed = seed, .alpha = 3, .beta = 1.6}));
+  int full_runs = 0;
+  for (const Instance& in : models) {
+    for (const LocalSearchMethod method :
+         {LocalSearchMethod::kSwap, LocalSearchMethod::kRowWeighting}) {
+      LocalSearchOptions o;
+      o.method = method;
+      o.move_budget = 1500;
+      o.seed = 7;
+      o.consistency_check_interval = 1;
+      LocalSearchResult r;
+      ASSERT_NO_THROW(r = improve_by_local_search(in, {}, o)) << in.name;
+      if (r.moves == 1500)
+        ++full_runs;
+      else
+        EXPECT_TRUE(r.proved_optimal || r.stop_reason == "stuck") << in.name << r.stop_reason;
+      if (r.feasible) {
+        EXPECT_TRUE(check_selection(in, r.columns).ok) << in.name;
+      }
+    }
+  }
+  EXPECT_GE(full_runs, 24);  // most runs really search the whole budget
+}
+
 TEST(LocalSearch, SameSeedAndMoveBudgetGiveTheSameBits) {
   const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
   const Instance vp = testing::view_planning_stand_in({.seed = 3, .alpha = 3, .beta = 1.8});
