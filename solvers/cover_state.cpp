@@ -166,7 +166,7 @@ void CoverState::update_conflicts_on_deselect(ColumnIndex j) {
   }
 }
 
-void CoverState::cover_row_once_more(RowIndex i) {
+inline void CoverState::cover_row_once_more(RowIndex i) {
   const Instance& in = *instance_;
   const std::int32_t d = in.demand[i];
   const std::int32_t c = coverage_[i]++;
@@ -190,7 +190,7 @@ void CoverState::cover_row_once_more(RowIndex i) {
   }
 }
 
-void CoverState::cover_row_once_less(RowIndex i) {
+inline void CoverState::cover_row_once_less(RowIndex i) {
   const Instance& in = *instance_;
   const std::int32_t d = in.demand[i];
   const std::int32_t c = coverage_[i]--;

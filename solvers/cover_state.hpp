@@ -141,8 +141,9 @@ class CoverState {
   void mark_unviolated(std::int32_t conflict);
   void add_to_selection(ColumnIndex j);
   void remove_from_selection(ColumnIndex j);
-  void cover_row_once_more(RowIndex i);
-  void cover_row_once_less(RowIndex i);
+  // The per-row work of a flip, inlined into the flip loops (a call per row measured slower).
+  [[gnu::always_inline]] inline void cover_row_once_more(RowIndex i);
+  [[gnu::always_inline]] inline void cover_row_once_less(RowIndex i);
   void update_conflicts_on_select(ColumnIndex j);
   void update_conflicts_on_deselect(ColumnIndex j);
   void note_removal_change(ColumnIndex j) {
