@@ -135,6 +135,7 @@ void run_beta_search(const Args& args, CommandContext& context) {
   SolverOptions options;
   options.time_limit_seconds = args.time_limit;
   options.seed = args.seed;
+  options.move_budget = args.move_budget;
   options.verbosity = args.verbosity;
   options.interrupt = &context.interrupted;
   const BetaSearchResult result = search_beta(raw, formulation, *backend, options, search);
@@ -180,6 +181,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
     std::string instance, format = "auto", solver = "greedy", out;
     double time_limit = 60;
     std::uint64_t seed = 1;
+    std::int64_t move_budget = -1;
     bool json = false, no_presolve = false;
     int verbosity = 0;
     std::string beta_search = "none";
@@ -198,6 +200,9 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "random seed (same seed, same result)")
       ->capture_default_str();
+  cmd->add_option("--move-budget", args->move_budget,
+                  "local-search: stop after this many moves (with a seed, the same bits on "
+                  "every machine; --time-limit still applies)");
   cmd->add_option("--out", args->out, "write the solution as JSON to this file");
   cmd->add_flag("--json", args->json, "print the solution as JSON instead of the summary");
   cmd->add_flag("-v,--verbose", args->verbosity, "progress on stderr (repeat for more)");
@@ -213,6 +218,11 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
   cmd->callback([args, &context] {
     context.run = [args, &context] {
       if (!(args->time_limit > 0)) throw InputError("--time-limit must be positive");
+      if (args->move_budget != -1 && args->move_budget < 1)
+        throw InputError("--move-budget must be at least 1");
+      if (args->move_budget != -1 && args->solver != "local-search")
+        throw InputError("--move-budget applies to --solver local-search only, not '" +
+                         args->solver + "'");
       if (args->beta_search != "none") {
         run_beta_search(*args, context);
         return;
@@ -224,6 +234,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
       SolverOptions options;
       options.time_limit_seconds = args->time_limit;
       options.seed = args->seed;
+      options.move_budget = args->move_budget;
       options.verbosity = args->verbosity;
       options.interrupt = &context.interrupted;
       const PresolvedSolve result =

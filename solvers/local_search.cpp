@@ -332,7 +332,8 @@ Solution LocalSearchBackend::solve(const Instance& model, const SolverOptions& o
   s.options = {{"seed", std::to_string(options.seed)},
                {"move_budget", std::to_string(options.move_budget)},
                {"time_limit_seconds", std::to_string(options.time_limit_seconds)},
-               {"initial_solution", options.initial_solution ? "given" : "greedy"}};
+               {"initial_solution", options.initial_solution ? "given" : "greedy"},
+               {"method", uses_swap_search(model, ls.method) ? "swap" : "row-weighting"}};
   s.set_statistic("moves", static_cast<double>(r.moves));
   s.set_statistic("flips", static_cast<double>(r.flips));
   s.set_statistic("moves_per_second",

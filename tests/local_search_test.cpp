@@ -6,6 +6,8 @@
 #include <atomic>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
 #include "analysis/checker.hpp"
@@ -431,6 +433,36 @@ TEST(LocalSearch, CommandLineSolve) {
                         "' --solver local-search --time-limit 0.3");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("local-search"), std::string::npos) << r.out;
+}
+
+// --move-budget: the same seed gives the same JSON (timings aside), the budget and method are
+// recorded, and the flag is refused where it means nothing.
+TEST(LocalSearch, CommandLineMoveBudgetIsDeterministic) {
+  const std::string scp41 = testing::shared_path("benchmarks/orlib/scp41.txt");
+  const auto run = [&](std::uint64_t seed) {
+    const auto r = testing::run_osvp("solve '" + scp41 +
+                                     "' --solver local-search --move-budget 4000 --json --seed " +
+                                     std::to_string(seed));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const nlohmann::json a = run(3), b = run(3);
+  EXPECT_EQ(a["columns"], b["columns"]);
+  EXPECT_EQ(a["statistics"]["moves"], 4000.0);
+  EXPECT_EQ(a["statistics"]["move_of_best"], b["statistics"]["move_of_best"]);
+  EXPECT_EQ(a["statistics"]["flips"], b["statistics"]["flips"]);
+  EXPECT_EQ(a["options"]["move_budget"], "4000");
+  EXPECT_EQ(a["options"]["method"], "row-weighting");
+  EXPECT_GE(a["objective"].get<double>(), 429.0);  // the proved optimum of scp41
+  const auto greedy = testing::run_osvp("solve '" + scp41 + "' --move-budget 10");
+  EXPECT_EQ(greedy.exit_code, 1);
+  EXPECT_NE(greedy.err.find("--move-budget applies to --solver local-search only"),
+            std::string::npos)
+      << greedy.err;
+  const auto zero =
+      testing::run_osvp("solve '" + scp41 + "' --solver local-search --move-budget 0");
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_NE(zero.err.find("--move-budget must be at least 1"), std::string::npos) << zero.err;
 }
 
 }  // namespace
