@@ -1,7 +1,7 @@
 # Benchmark programs: each prints a Markdown table (speed and quality targets live here, not in tests).
 function(osvp_benchmark name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE osvp_analysis)
+  target_link_libraries(${name} PRIVATE osvp_analysis CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE OSVP_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 endfunction()
 

@@ -1,16 +1,22 @@
-// Helpers for benchmark programs: locating ../shared, timing with medians, table printing.
+// Helpers for benchmark programs: locating ../shared, timing with medians, table printing, and
+// the options several programs share on their CLI11 command lines.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace osvp::bench {
@@ -107,6 +113,152 @@ inline double geometric_mean(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += std::log(x);
   return std::exp(s / static_cast<double>(v.size()));
+}
+
+// Command lines. Every benchmark parses its options with CLI11 before any work starts, so that a
+// typo or a bad value ends the run with one line instead of being ignored or read as 0 (atof).
+
+// --help prints the usage and exits 0; an unknown option or a malformed value prints CLI11's
+// one-line error and exits 2, the usage-error code of the osvp command.
+inline void parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    std::exit(app.exit(e));
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", app.get_name().c_str(), e.what());
+    std::exit(2);
+  }
+}
+
+// A number > 0. Not CLI::PositiveNumber: its message spells out the largest double in 309 digits.
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error == std::errc() && end == text.data() + text.size() && value > 0) return {};
+        return "must be a number > 0, not '" + text + "'";
+      },
+      "POSITIVE");
+}
+
+// std::regex (ECMAScript) must accept the pattern: checked here, before any work, rather than
+// ending the run in an uncaught std::regex_error.
+inline CLI::Validator regex_syntax() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          const std::regex pattern(text);
+          return {};
+        } catch (const std::regex_error& e) {
+          return "not a regular expression: '" + text + "' (" + e.what() + ")";
+        }
+      },
+      "");
+}
+
+// A decimal seed >= 1. Not CLI::Range: CLI11 reads unsigned values with strtoull, which turns
+// "-1" into 2^64 - 1, and octal "010" into 8.
+inline CLI::Validator seed_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error == std::errc() && end == text.data() + text.size() && value >= 1 &&
+            text[0] != '0')
+          return {};
+        return "must be a decimal integer >= 1, not '" + text + "'";
+      },
+      "POSITIVE");
+}
+
+// "LO-HI" with 1 <= LO <= HI (the alphas of --alphas 1-7).
+inline bool parse_alpha_range(const std::string& text, int& lo, int& hi) {
+  const std::size_t dash = text.find('-');
+  if (dash == std::string::npos) return false;
+  const char* begin = text.data();
+  const char* middle = begin + dash;
+  const char* end = begin + text.size();
+  int a = 0, b = 0;
+  const auto first = std::from_chars(begin, middle, a);
+  const auto second = std::from_chars(middle + 1, end, b);
+  if (first.ec != std::errc() || first.ptr != middle || second.ec != std::errc() ||
+      second.ptr != end || a < 1 || b < a)
+    return false;
+  lo = a;
+  hi = b;
+  return true;
+}
+
+inline CLI::Option* add_filter_option(CLI::App& app, std::string& filter,
+                                      const std::string& description) {
+  return app.add_option("--filter", filter, description)
+      ->type_name("REGEX")
+      ->check(regex_syntax())
+      ->capture_default_str();
+}
+
+inline CLI::Option* add_time_limit_option(CLI::App& app, double& seconds,
+                                          const std::string& description) {
+  return app.add_option("--time-limit", seconds, description)
+      ->type_name("S")
+      ->check(positive_number())
+      ->capture_default_str();
+}
+
+inline CLI::Option* add_repeats_option(CLI::App& app, int& repeats,
+                                       const std::string& description) {
+  return app.add_option("--repeats", repeats, description)
+      ->type_name("N")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+}
+
+inline CLI::Option* add_seed_option(CLI::App& app, std::uint64_t& seed,
+                                    const std::string& description) {
+  return app.add_option("--seed", seed, description)
+      ->type_name("N")
+      ->check(seed_number())
+      ->capture_default_str();
+}
+
+// The mesh cache: an explicitly named directory must exist (a typo would otherwise run on no
+// meshes at all).
+inline CLI::Option* add_meshes_option(CLI::App& app, std::string& cache,
+                                      const std::string& extra = "") {
+  return app
+      .add_option("--meshes", cache,
+                  "the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else "
+                  "${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)" +
+                      extra)
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+}
+
+// A file of view directions, one unit vector a line (default: the authors' 144 views).
+inline CLI::Option* add_views_file_option(CLI::App& app, std::string& file,
+                                          const std::string& description) {
+  return app.add_option("--views", file, description)
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+}
+
+inline CLI::Option* add_alphas_option(CLI::App& app, int& lo, int& hi) {
+  const std::string default_text = std::to_string(lo) + "-" + std::to_string(hi);
+  return app
+      .add_option_function<std::string>(
+          "--alphas", [&lo, &hi](const std::string& text) { parse_alpha_range(text, lo, hi); },
+          "the alphas LO-HI, each run in turn")
+      ->type_name("LO-HI")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            int a = 0, b = 0;
+            if (parse_alpha_range(text, a, b)) return {};
+            return "must be LO-HI with 1 <= LO <= HI (e.g. 1-7), not '" + text + "'";
+          },
+          ""))
+      ->default_str(default_text);
 }
 
 }  // namespace osvp::bench

@@ -7,7 +7,6 @@
 //   --meshes   the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
 //              ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes); missing meshes are skipped
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -39,10 +38,15 @@ std::vector<bench::MeshEntry> cached_meshes(const std::string& cache) {
 int main(int argc, char** argv) {
   int repeats = 5;
   std::string cache = bench::default_mesh_cache();
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--meshes") == 0) cache = argv[i + 1];
-  }
+  CLI::App app(
+      "Simulated capture and evaluation on the truth: ray-caster build, render, PNG encoding and "
+      "coverage proxies on the mug and the public meshes",
+      "osvp_bench_capture");
+  bench::add_repeats_option(app, repeats,
+                            "median over N runs; a render time is the median over 8 views of the "
+                            "authors' set and the repeats");
+  bench::add_meshes_option(app, cache, "; missing meshes are skipped");
+  bench::parse_command_line(app, argc, argv);
   try {
     const auto directions =
         read_view_directions(bench::shared_dir() + "/reference/hemisphere/144.txt");

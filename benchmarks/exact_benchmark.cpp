@@ -3,12 +3,15 @@
 // ratio own/CBC over the instances both solve to optimality.
 //
 // Usage: osvp_bench_exact [--filter REGEX] [--time-limit S] [--cbc-time-limit S] [--repeats N]
+//   --filter REGEX      only instances whose name matches (std::regex_search; default
+//                       ^(scp[456]|scp[abcd]))
+//   --time-limit S      seconds per solve, own and CBC (default 60)
 //   --cbc-time-limit S  CBC's own limit (default: --time-limit), for instances only our back end
 //                       proves in minutes (NRE, NRF): CBC then ends "feasible" and no ratio is
 //                       taken
+//   --repeats N         median time of N runs of each back end, alternating (default 1)
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <regex>
 
 #include "analysis/checked_solve.hpp"
@@ -22,12 +25,17 @@ int main(int argc, char** argv) {
   std::string filter = "^(scp[456]|scp[abcd])";
   double time_limit = 60, cbc_time_limit = -1;
   int repeats = 1;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--filter") == 0) filter = argv[i + 1];
-    if (std::strcmp(argv[i], "--time-limit") == 0) time_limit = std::atof(argv[i + 1]);
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--cbc-time-limit") == 0) cbc_time_limit = std::atof(argv[i + 1]);
-  }
+  CLI::App app("Own branch-and-bound versus CBC on the OR-Library and Steiner instances",
+               "osvp_bench_exact");
+  bench::add_filter_option(app, filter, "only instances whose name matches (std::regex_search)");
+  bench::add_time_limit_option(app, time_limit, "seconds per solve, own and CBC");
+  app.add_option("--cbc-time-limit", cbc_time_limit,
+                 "CBC's own limit (default: --time-limit), for instances only our back end proves "
+                 "in minutes (NRE, NRF)")
+      ->type_name("S")
+      ->check(bench::positive_number());
+  bench::add_repeats_option(app, repeats, "median time of N runs of each back end, alternating");
+  bench::parse_command_line(app, argc, argv);
   if (cbc_time_limit < 0) cbc_time_limit = time_limit;
   const std::regex pattern(filter);
   std::printf(

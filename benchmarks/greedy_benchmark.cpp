@@ -2,7 +2,6 @@
 // Usage: osvp_bench_greedy [--repeats N]   (median time of N runs, default 5)
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 #include "analysis/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
@@ -12,8 +11,11 @@
 int main(int argc, char** argv) {
   using namespace osvp;
   int repeats = 5;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
+  CLI::App app(
+      "Greedy on every instance of known-optima.tsv: objective, gap to the best known, time",
+      "osvp_bench_greedy");
+  bench::add_repeats_option(app, repeats, "median time of N runs");
+  bench::parse_command_line(app, argc, argv);
   std::printf(
       "| instance | rows | columns | greedy | best known | gap %% | time ms (median of %d) |\n",
       repeats);

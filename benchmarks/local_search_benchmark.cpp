@@ -6,6 +6,7 @@
 //   --time-limit S          seconds per weighted instance (default 2)
 //   --unicost-time-limit S  seconds per unicost instance (Steiner, scpcyc, scpclr, scpe;
 //                           default 10, or S when only --time-limit is given)
+//   --seed N                seed of the search (default 1; the 3 s runs of --standins use N + 1)
 //   --filter REGEX          only instances whose name matches (std::regex_match)
 //   --standins              instead: synthetic view-planning stand-ins (tests/
 //                           synthetic_view_planning.hpp, 144 views, alpha 1-7, two betas each)
@@ -16,7 +17,6 @@
 // found, on one run with the given seed.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <regex>
 #include <string>
@@ -39,29 +39,27 @@ struct Args {
   bool standins = false;
 };
 
-bool parse(int argc, char** argv, Args& args) {
-  bool unicost_given = false, weighted_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--time-limit" && has_value) {
-      args.weighted_limit = std::atof(argv[++i]);
-      weighted_given = true;
-    } else if (a == "--unicost-time-limit" && has_value) {
-      args.unicost_limit = std::atof(argv[++i]);
-      unicost_given = true;
-    } else if (a == "--seed" && has_value) {
-      args.seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (a == "--filter" && has_value) {
-      args.filter = argv[++i];
-    } else if (a == "--standins") {
-      args.standins = true;
-    } else {
-      return false;
-    }
-  }
-  if (weighted_given && !unicost_given) args.unicost_limit = args.weighted_limit;
-  return args.weighted_limit > 0 && args.unicost_limit > 0;
+Args parse(int argc, char** argv) {
+  Args args;
+  CLI::App app("The local search on the OR-Library and Steiner instances of known-optima.tsv",
+               "osvp_bench_local_search");
+  const CLI::Option* weighted =
+      bench::add_time_limit_option(app, args.weighted_limit, "seconds per weighted instance");
+  const CLI::Option* unicost =
+      app.add_option("--unicost-time-limit", args.unicost_limit,
+                     "seconds per unicost instance (Steiner, scpcyc, scpclr, scpe; default 10, or "
+                     "--time-limit when only that is given)")
+          ->type_name("S")
+          ->check(bench::positive_number());
+  bench::add_seed_option(app, args.seed,
+                         "seed of the search (the 3 s runs of --standins use N + 1)");
+  bench::add_filter_option(app, args.filter,
+                           "only instances whose name matches (std::regex_match)");
+  app.add_flag("--standins", args.standins,
+               "instead: synthetic view-planning stand-ins at 0.1 s against 3 s with another seed");
+  bench::parse_command_line(app, argc, argv);
+  if (weighted->count() > 0 && unicost->count() == 0) args.unicost_limit = args.weighted_limit;
+  return args;
 }
 
 bool is_unicost_kind(const std::string& kind) {
@@ -168,13 +166,7 @@ void standin_table(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args args;
-  if (!parse(argc, argv, args)) {
-    std::fprintf(stderr,
-                 "usage: osvp_bench_local_search [--time-limit S] [--unicost-time-limit S] "
-                 "[--seed N] [--filter REGEX] [--standins]\n");
-    return 2;
-  }
+  const Args args = parse(argc, argv);
   if (args.standins) {
     standin_table(args);
   } else {

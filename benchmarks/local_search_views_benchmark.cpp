@@ -5,23 +5,32 @@
 //
 // Usage: osvp_bench_local_search_views [--meshes DIR] [--filter REGEX] [--alphas 1-7]
 //                                      [--time-limit 0.1] [--seed 1] [--seeds K] [--views FILE]
-//                                      [--no-presolve] [--dump DIR] [--models DIR]
+//                                      [--no-presolve] [--dump DIR] [--models DIR] [--wall-clock]
+//                                      [--move-budget N]
+//   --meshes DIR  the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
+//                 ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
+//   --filter REGEX  only meshes whose name matches (std::regex_search)
+//   --alphas LO-HI  the alphas run in turn
+//   --time-limit S  seconds per local search run
+//   --seed N      the first seed of the local search
+//   --views FILE  view directions (default ../shared/reference/hemisphere/144.txt)
+//   --no-presolve run the local search on the model without presolve
 //   --seeds K     run seeds seed .. seed+K-1 per instance; the row shows the worst seed (largest
 //                 gap, then the latest time to best) and the counts how many seeds were optimal
 //   --dump DIR    also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
 //                 proved optimum to DIR/optima.tsv, so that --models can rerun without the search
+//                 (DIR must exist)
 //   --models DIR  read the models and optima written by --dump instead of building them
 //   --wall-clock  time limit and times on the wall clock; by default they count the search
 //                 thread's CPU time, so that the figures do not depend on the machine's load
-//   --move-budget N  stop each run after N moves (also, with a time limit, at the limit): the
+//   --move-budget N  stop each run after N >= 0 moves (also, with a time limit, at the limit): the
 //                 same bits on every machine; the summary gives the moves each optimal run
 //                 needed (median, 90 % and max), the figure to compare search variants by
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
+#include <limits>
 #include <regex>
-#include <sstream>
 #include <vector>
 
 #include "analysis/beta_search.hpp"
@@ -102,22 +111,39 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool presolve = true;
   LocalSearchClock clock = LocalSearchClock::kThreadCpu;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* next = i + 1 < argc ? argv[i + 1] : "";
-    if (a == "--meshes") cache = next;
-    if (a == "--filter") filter = next;
-    if (a == "--views") views = next;
-    if (a == "--time-limit") limit = std::atof(next);
-    if (a == "--seed") seed = std::strtoull(next, nullptr, 10);
-    if (a == "--seeds") seeds = std::max(1, std::atoi(next));
-    if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
-    if (a == "--no-presolve") presolve = false;
-    if (a == "--move-budget") budget = std::atoll(next);
-    if (a == "--wall-clock") clock = LocalSearchClock::kWall;
-    if (a == "--dump") dump = next;
-    if (a == "--models") models = next;
-  }
+  bool no_presolve = false, wall_clock = false;
+  CLI::App app(
+      "Local search on the view-planning models of the public meshes against their proved optima",
+      "osvp_bench_local_search_views");
+  bench::add_meshes_option(app, cache);
+  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
+  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_time_limit_option(app, limit, "seconds per local search run");
+  bench::add_seed_option(app, seed, "the first seed of the local search");
+  app.add_option("--seeds", seeds,
+                 "run seeds seed .. seed+K-1 per instance; the row shows the worst seed")
+      ->type_name("K")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  bench::add_views_file_option(app, views, "view directions, one unit vector a line");
+  app.add_flag("--no-presolve", no_presolve, "run the local search on the model without presolve");
+  app.add_option("--dump", dump,
+                 "also write each model at the searched beta and its proved optimum to DIR (for "
+                 "--models)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--models", models,
+                 "read the models and optima written by --dump instead of building them")
+      ->check(CLI::ExistingDirectory);
+  app.add_flag("--wall-clock", wall_clock,
+               "time limit and times on the wall clock (default: the search thread's CPU time)");
+  app.add_option("--move-budget", budget,
+                 "stop each run after N moves (also at the time limit): the same bits on every "
+                 "machine (default: no budget)")
+      ->type_name("N")
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max(), "NONNEGATIVE"));
+  bench::parse_command_line(app, argc, argv);
+  if (no_presolve) presolve = false;
+  if (wall_clock) clock = LocalSearchClock::kWall;
   const std::regex pattern(filter);
   std::printf(
       "| mesh | alpha | beta | rows | optimum | found | gap %% | time to best s | optimal seeds | "

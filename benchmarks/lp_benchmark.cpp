@@ -10,12 +10,14 @@
 // objective and its gap to the known optimum (known-optima.tsv).
 // Table 2: presolve time (median) and reductions.
 //
-// Usage: osvp_bench_lp [--repeats N] [--only PREFIX] [--presolve-only]   (default 3 repeats)
+// Usage: osvp_bench_lp [--repeats N] [--only PREFIX] [--presolve-only]
+//   --repeats N       median of N runs of every timing (default 3)
+//   --only PREFIX     table 1 only on the instances whose name starts with PREFIX
+//   --presolve-only   table 2 only
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <regex>
@@ -207,12 +209,14 @@ int main(int argc, char** argv) {
   int repeats = 3;
   std::string only;
   bool skip_lp = false;
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--presolve-only") == 0) skip_lp = true;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
-    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
-  }
+  CLI::App app("The LP relaxation by Ipopt against CBC's LP, and the presolve's speed",
+               "osvp_bench_lp");
+  bench::add_repeats_option(app, repeats, "median of N runs of every timing");
+  app.add_option("--only", only,
+                 "table 1 only on the instances whose name starts with PREFIX (scp4*-6*, scpa-d)")
+      ->type_name("PREFIX");
+  app.add_flag("--presolve-only", skip_lp, "table 2 (presolve) only");
+  bench::parse_command_line(app, argc, argv);
   if (!skip_lp) {
     std::printf("LP relaxation: Ipopt (Mehrotra, MUMPS) vs CBC's LP (median of %d runs)\n\n",
                 repeats);

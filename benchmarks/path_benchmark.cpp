@@ -7,13 +7,16 @@
 //   above the set's own leaves enough views, so "spread" equals "144.txt" there). For every size
 //   and seed: shortest_open_path with the default options (exact up to 60 views), and the heuristic
 //   alone (gap against the exact optimum). Sizes above 60: heuristic with its Held-Karp bound.
+//   --seeds N       seeds 1..N per row (default 10)
+//   --model         edge model: protocol (default) or shortest
+//   --time-limit S  per path solve (default 1)
+//   --sizes         view counts, comma-separated, each >= 2 (at most 144 with 144.txt)
+//   --sources       comma-separated from random, 144.txt, spread (default all three)
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -102,19 +105,6 @@ void print_row(const char* source, std::int32_t n, const Row& r) {
       100 * osvp::bench::median(r.bound_gaps));
 }
 
-std::vector<std::string> parse_words(const std::string& list) {
-  std::vector<std::string> words;
-  std::stringstream in(list);
-  for (std::string w; std::getline(in, w, ',');) words.push_back(w);
-  return words;
-}
-
-std::vector<std::int32_t> parse_sizes(const std::string& list) {
-  std::vector<std::int32_t> sizes;
-  for (const std::string& w : parse_words(list)) sizes.push_back(std::atoi(w.c_str()));
-  return sizes;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,17 +114,41 @@ int main(int argc, char** argv) {
   PathOptions options;
   std::vector<std::int32_t> sizes{10, 20, 30, 40, 50, 60, 80, 100, 144};
   std::vector<std::string> sources{"random", "144.txt", "spread"};
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--sizes") == 0) sizes = parse_sizes(argv[i + 1]);
-    if (std::strcmp(argv[i], "--sources") == 0) sources = parse_words(argv[i + 1]);
-    if (std::strcmp(argv[i], "--time-limit") == 0)
-      options.time_limit_seconds = std::atof(argv[i + 1]);
-    if (std::strcmp(argv[i], "--model") == 0)
-      geometry.model =
-          std::strcmp(argv[i + 1], "shortest") == 0 ? EdgeModel::kShortest : EdgeModel::kProtocol;
-  }
+  std::string model = "protocol";
+  CLI::App app(
+      "The global path solver on view sets like the planner's: exact time, proof, "
+      "heuristic gap",
+      "osvp_bench_path");
+  app.add_option("--seeds", seeds, "seeds 1..N per row")
+      ->type_name("N")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--model", model, "edge model")
+      ->check(CLI::IsMember({"protocol", "shortest"}))
+      ->capture_default_str();
+  bench::add_time_limit_option(app, options.time_limit_seconds, "per path solve, seconds");
+  app.add_option("--sizes", sizes, "view counts, comma-separated, each >= 2")
+      ->delimiter(',')
+      ->type_name("N,...")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  app.add_option("--sources", sources, "view sources, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"random", "144.txt", "spread"}))
+      ->capture_default_str();
+  bench::parse_command_line(app, argc, argv);
+  geometry.model = model == "shortest" ? EdgeModel::kShortest : EdgeModel::kProtocol;
   const Points all = reference_views();
+  // Subsets of the reference set can be no larger than it ("spread" stops at 60 views).
+  const bool subsets = std::find(sources.begin(), sources.end(), "144.txt") != sources.end();
+  std::int32_t largest = 0;
+  for (std::int32_t n : sizes) largest = std::max(largest, n);
+  if (subsets && largest > static_cast<std::int32_t>(all.size())) {
+    std::fprintf(stderr,
+                 "osvp_bench_path: error: --sizes %d is larger than the %zu views of 144.txt\n",
+                 largest, all.size());
+    return 2;
+  }
   std::printf("edge model %s, obstacle radius %.1f, time limit %.1f s, %d seeds per row\n\n",
               edge_model_name(geometry.model), geometry.obstacle_radius, options.time_limit_seconds,
               seeds);

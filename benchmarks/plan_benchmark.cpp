@@ -4,27 +4,54 @@
 //
 // Usage: osvp_bench_plan [--meshes DIR] [--filter REGEX] [--alphas 1-7] [--repeats 3]
 //                        [--views 144|FILE]     (default: Tammes 144, cached, as `osvp plan`)
+//   --meshes DIR    the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
+//                   ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
+//   --filter REGEX  only meshes whose name matches (std::regex_search)
+//   --alphas LO-HI  the alphas run in turn
+//   --repeats N     median of N runs of every plan
+//   --views N|FILE  candidate views: N (Tammes on the hemisphere) or a file of unit vectors
 #include <cstdio>
-#include <cstring>
+#include <filesystem>
 #include <map>
 #include <regex>
 
 #include "analysis/plan/planner.hpp"
 #include "benchmarks/bench_support.hpp"
 
+namespace {
+
+// --views as `osvp plan` takes it: a view count N >= 1 (Tammes) or an existing file.
+CLI::Validator view_count_or_file() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool count = !text.empty() && text[0] != '0' &&
+                           text.find_first_not_of("0123456789") == std::string::npos;
+        if (count || std::filesystem::is_regular_file(text)) return {};
+        return "must be a view count N >= 1 or an existing file, not '" + text + "'";
+      },
+      "");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace osvp;
   std::string cache = bench::default_mesh_cache(), filter = ".", views = "144";
   int alpha_lo = 1, alpha_hi = 7, repeats = 3;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* next = i + 1 < argc ? argv[i + 1] : "";
-    if (a == "--meshes") cache = next;
-    if (a == "--filter") filter = next;
-    if (a == "--views") views = next;
-    if (a == "--repeats") repeats = std::atoi(next);
-    if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
-  }
+  CLI::App app(
+      "`osvp plan` end to end over the public meshes: views, beta, movement, time per stage",
+      "osvp_bench_plan");
+  bench::add_meshes_option(app, cache);
+  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
+  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_repeats_option(app, repeats, "median of N runs of every plan");
+  app.add_option("--views", views,
+                 "candidate views: N (Tammes on the hemisphere, cached, as `osvp plan`) or a file "
+                 "of unit vectors")
+      ->type_name("N|FILE")
+      ->check(view_count_or_file())
+      ->capture_default_str();
+  bench::parse_command_line(app, argc, argv);
   const std::regex pattern(filter);
   std::printf(
       "| mesh | alpha | views | beta | movement m | instance s | beta search + solve s | path s | "

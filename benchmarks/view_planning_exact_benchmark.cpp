@@ -7,8 +7,14 @@
 //
 // Usage: osvp_bench_exact_views [--meshes DIR] [--filter REGEX] [--alphas 1-7] [--time-limit S]
 //                               [--views FILE] [--probes]
+//   --meshes DIR    the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
+//                   ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
+//   --filter REGEX  only meshes whose name matches (std::regex_search)
+//   --alphas LO-HI  the alphas run in turn
+//   --time-limit S  seconds per probe, own and CBC (default 600)
+//   --views FILE    view directions (default ../shared/reference/hemisphere/144.txt)
+//   --probes        also print a table of every probe
 #include <cstdio>
-#include <cstring>
 #include <regex>
 
 #include "analysis/beta_search.hpp"
@@ -27,16 +33,17 @@ int main(int argc, char** argv) {
   int alpha_lo = 1, alpha_hi = 7;
   double time_limit = 600;
   bool print_probes = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* next = i + 1 < argc ? argv[i + 1] : "";
-    if (a == "--meshes") cache = next;
-    if (a == "--filter") filter = next;
-    if (a == "--views") views = next;
-    if (a == "--time-limit") time_limit = std::atof(next);
-    if (a == "--alphas") std::sscanf(next, "%d-%d", &alpha_lo, &alpha_hi);
-    if (a == "--probes") print_probes = true;
-  }
+  CLI::App app(
+      "Own exact back end versus CBC on every probe of the paper's beta search on the "
+      "public meshes",
+      "osvp_bench_exact_views");
+  bench::add_meshes_option(app, cache);
+  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
+  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_time_limit_option(app, time_limit, "seconds per probe, own and CBC");
+  bench::add_views_file_option(app, views, "view directions, one unit vector a line");
+  app.add_flag("--probes", print_probes, "also print a table of every probe");
+  bench::parse_command_line(app, argc, argv);
   const std::regex pattern(filter);
   std::printf(
       "| mesh | alpha | probes | beta | views | own s | cbc s | own/cbc | agree "

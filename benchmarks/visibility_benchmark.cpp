@@ -4,11 +4,11 @@
 // Usage: osvp_bench_visibility [--repeats N] [--views FILE] [--threads T] [--meshes DIR]
 //   --repeats  median wall time of N runs of each implementation (default 3)
 //   --views    view directions (default ../shared/reference/hemisphere/144.txt, the paper's set)
+//   --threads  threads of the fast implementation (default 0: all cores)
 //   --meshes   the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
 //              ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -36,12 +36,18 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::string views_file = bench::shared_dir() + "/reference/hemisphere/144.txt";
   std::string cache = bench::default_mesh_cache();
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--threads") == 0) threads = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--views") == 0) views_file = argv[i + 1];
-    if (std::strcmp(argv[i], "--meshes") == 0) cache = argv[i + 1];
-  }
+  CLI::App app(
+      "Visibility stage on the 12 public meshes: OctoMap castRay (reference) against the fast "
+      "implementation, and the hemisphere Tammes solver for N = 144",
+      "osvp_bench_visibility");
+  bench::add_repeats_option(app, repeats, "median wall time of N runs of each implementation");
+  bench::add_views_file_option(app, views_file, "view directions (the paper's set by default)");
+  app.add_option("--threads", threads, "threads of the fast implementation (0: all cores)")
+      ->type_name("T")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  bench::add_meshes_option(app, cache);
+  bench::parse_command_line(app, argc, argv);
   const auto meshes = bench::mesh_table(cache);
   for (const auto& m : meshes)
     if (!std::filesystem::exists(m.file)) {
