@@ -7,25 +7,25 @@
 //                                      [--time-limit 0.1] [--seed 1] [--seeds K] [--views FILE]
 //                                      [--no-presolve] [--dump DIR] [--models DIR] [--wall-clock]
 //                                      [--move-budget N]
-//   --meshes DIR  the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
-//                 ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
-//   --filter REGEX  only meshes whose name matches (std::regex_search)
-//   --alphas LO-HI  the alphas run in turn
-//   --time-limit S  seconds per local search run
-//   --seed N      the first seed of the local search
-//   --views FILE  view directions (default ../shared/reference/hemisphere/144.txt)
-//   --no-presolve run the local search on the model without presolve
-//   --seeds K     run seeds seed .. seed+K-1 per instance; the row shows the worst seed (largest
-//                 gap, then the latest time to best) and the counts how many seeds were optimal
-//   --dump DIR    also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
-//                 proved optimum to DIR/optima.tsv, so that --models can rerun without the search
-//                 (DIR must exist)
-//   --models DIR  read the models and optima written by --dump instead of building them
-//   --wall-clock  time limit and times on the wall clock; by default they count the search
-//                 thread's CPU time, so that the figures do not depend on the machine's load
+//   --meshes DIR     the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
+//                    ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
+//   --filter REGEX   only meshes whose name matches (std::regex_search)
+//   --alphas LO-HI   the alphas run in turn
+//   --time-limit S   seconds per local search run
+//   --seed N         the first seed of the local search
+//   --seeds K        run seeds seed .. seed+K-1 per instance; the row shows the worst seed (largest
+//                    gap, then the latest time to best) and the counts how many seeds were optimal
+//   --views FILE     view directions (default ../shared/reference/hemisphere/144.txt)
+//   --no-presolve    run the local search on the model without presolve
+//   --dump DIR       also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
+//                    proved optimum to DIR/optima.tsv, so that --models can rerun without the
+//                    search (DIR must exist)
+//   --models DIR     read the models and optima written by --dump instead of building them
+//   --wall-clock     time limit and times on the wall clock; by default they count the search
+//                    thread's CPU time, so that the figures do not depend on the machine's load
 //   --move-budget N  stop each run after N >= 0 moves (also, with a time limit, at the limit): the
-//                 same bits on every machine; the summary gives the moves each optimal run
-//                 needed (median, 90 % and max), the figure to compare search variants by
+//                    same bits on every machine; the summary gives the moves each optimal run
+//                    needed (median, 90 % and max), the figure to compare search variants by
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
