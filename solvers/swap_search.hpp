@@ -55,7 +55,8 @@
 //   neighbourhood (only columns of unsatisfied rows enter), conflicts kept hard (far worse), a
 //   slack above the bound (far worse), or restarting from the best selection less 1-3 random
 //   columns (4 hardest instances, 100 seeds, 7000 moves: 386 of 400 runs optimal, random
-//   restarts 383).
+//   restarts 383), or a greedy randomized restart (each step one of the 2, 4 or 8 columns of
+//   largest gain: 386, 387, 385).
 //
 // Determinism: random draws only from instances/base/random.hpp with the seed, the clock only
 // stops the search (read every 16 moves), so a move budget gives the same bits on every run.
