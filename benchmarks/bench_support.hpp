@@ -261,4 +261,12 @@ inline CLI::Option* add_alphas_option(CLI::App& app, int& lo, int& hi) {
       ->default_str(default_text);
 }
 
+// The options of the benchmarks that run over the public meshes and alphas 1-7.
+inline void add_mesh_and_alpha_options(CLI::App& app, std::string& cache, std::string& filter,
+                                       int& alpha_lo, int& alpha_hi) {
+  add_meshes_option(app, cache);
+  add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
+  add_alphas_option(app, alpha_lo, alpha_hi);
+}
+
 }  // namespace osvp::bench

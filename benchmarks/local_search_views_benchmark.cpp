@@ -115,9 +115,7 @@ int main(int argc, char** argv) {
   CLI::App app(
       "Local search on the view-planning models of the public meshes against their proved optima",
       "osvp_bench_local_search_views");
-  bench::add_meshes_option(app, cache);
-  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
-  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_mesh_and_alpha_options(app, cache, filter, alpha_lo, alpha_hi);
   bench::add_time_limit_option(app, limit, "seconds per local search run");
   bench::add_seed_option(app, seed, "the first seed of the local search");
   app.add_option("--seeds", seeds,

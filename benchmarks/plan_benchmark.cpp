@@ -41,9 +41,7 @@ int main(int argc, char** argv) {
   CLI::App app(
       "`osvp plan` end to end over the public meshes: views, beta, movement, time per stage",
       "osvp_bench_plan");
-  bench::add_meshes_option(app, cache);
-  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
-  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_mesh_and_alpha_options(app, cache, filter, alpha_lo, alpha_hi);
   bench::add_repeats_option(app, repeats, "median of N runs of every plan");
   app.add_option("--views", views,
                  "candidate views: N (Tammes on the hemisphere, cached, as `osvp plan`) or a file "

@@ -37,9 +37,7 @@ int main(int argc, char** argv) {
       "Own exact back end versus CBC on every probe of the paper's beta search on the "
       "public meshes",
       "osvp_bench_exact_views");
-  bench::add_meshes_option(app, cache);
-  bench::add_filter_option(app, filter, "only meshes whose name matches (std::regex_search)");
-  bench::add_alphas_option(app, alpha_lo, alpha_hi);
+  bench::add_mesh_and_alpha_options(app, cache, filter, alpha_lo, alpha_hi);
   bench::add_time_limit_option(app, time_limit, "seconds per probe, own and CBC");
   bench::add_views_file_option(app, views, "view directions, one unit vector a line");
   app.add_flag("--probes", print_probes, "also print a table of every probe");
