@@ -25,10 +25,10 @@
 //   chosen at load time, the same bits on every machine).
 // - A swap is applied in one pass (CoverState::swap): the two views of a swap mostly see the
 //   same surface, and the rows of both keep their coverage, so they are skipped in the state and
-//   in the pair interactions. Measured with a move budget (same bits before and after), knot1
-//   alpha 5 (|S| = 35, 810 rows after presolve): 47 000 moves per second of CPU before the dense
-//   pricing, 63 000 with it, 107 000 with the one-pass swap; 8 view models from 52 000-91 000 to
-//   103 000-253 000 (benchmarks/local_search_views_benchmark.cpp --move-budget 6000 --seeds 10).
+//   in the pair interactions. Measured side by side with a move budget (the same bits before
+//   and after) on 8 view models, 3 seeds, median of 3 alternating rounds: both changes together
+//   give 2.3-3.3 times the moves per second of CPU (geometric mean 2.75; knot1 alpha 5, |S| = 35,
+//   810 rows after presolve: 2.34), most of it from the one-pass swap.
 // - Breakout (Morris 1993) / guided local search: make the best move (ties at random) if it
 //   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows by 1 and of
 //   the violated conflicts by kConflictWeightStep = 2, and make it anyway if it keeps the
