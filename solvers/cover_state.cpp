@@ -257,20 +257,11 @@ void CoverState::swap(ColumnIndex out, ColumnIndex in) {
   remove_from_selection(out);
   update_conflicts_on_deselect(out);  // before `in` counts as selected: (out, in) is no violation
   add_to_selection(in);
-  // Both row lists are sorted: one merge pass, and the rows of both keep their coverage.
-  const std::span<const RowIndex> rows_out = instance_->matrix.rows_of(out);
-  const std::span<const RowIndex> rows_in = instance_->matrix.rows_of(in);
-  std::size_t a = 0, b = 0;
-  while (a < rows_out.size() || b < rows_in.size()) {
-    if (b == rows_in.size() || (a < rows_out.size() && rows_out[a] < rows_in[b])) {
-      cover_row_once_less(rows_out[a++]);
-    } else if (a == rows_out.size() || rows_in[b] < rows_out[a]) {
-      cover_row_once_more(rows_in[b++]);
-    } else {
-      ++a;
-      ++b;
-    }
-  }
+  // The rows of both keep their coverage and are not touched.
+  for_each_in_one_only(
+      instance_->matrix.rows_of(out), instance_->matrix.rows_of(in),
+      [this](RowIndex i) { cover_row_once_less(i); },
+      [this](RowIndex i) { cover_row_once_more(i); });
   update_conflicts_on_select(in);
 }
 

@@ -183,6 +183,27 @@ class CoverState {
   std::int32_t fixed_selected_ = 0;
 };
 
+// For two sorted ranges without repeats: calls only_a(x) for every x of a not in b and only_b(x)
+// for every x of b not in a, in increasing order. A swap of columns u and v changes the coverage
+// of exactly these rows of u and v (std::set_symmetric_difference does not say which side).
+template <class T, class OnlyA, class OnlyB>
+void for_each_in_one_only(std::span<const T> a, std::span<const T> b, OnlyA&& only_a,
+                          OnlyB&& only_b) {
+  std::size_t i = 0, k = 0;
+  while (i < a.size() && k < b.size()) {
+    if (a[i] < b[k]) {
+      only_a(a[i++]);
+    } else if (b[k] < a[i]) {
+      only_b(b[k++]);
+    } else {
+      ++i;
+      ++k;
+    }
+  }
+  for (; i < a.size(); ++i) only_a(a[i]);
+  for (; k < b.size(); ++k) only_b(b[k]);
+}
+
 // Conflict graph adjacency in CSR form: neighbors of j are adjacent[start[j] .. start[j+1]).
 // With `ids`, ids[k] is the index into instance.conflicts of the pair behind adjacent[k].
 void build_conflict_adjacency(const Instance& instance, std::vector<std::int64_t>& start,

@@ -69,48 +69,20 @@ class PairInteractions {
   void rebuild() {
     for (ColumnIndex u : state_.selection()) refresh(u);
   }
-  // Call right after CoverState::select(j) / deselect(j).
+  // Call right after CoverState::select(j) / deselect(j) / swap(out, in). A column's own entries
+  // are recomputed when it enters (refresh) and dropped when it leaves, so the shifts skip it.
   void after_select(ColumnIndex j) {
-    const Instance& in = state_.instance();
-    // j's own entries are recomputed by refresh(j) below, so the shifts skip them.
-    for (RowIndex i : in.matrix.rows_of(j)) {
-      const std::int32_t c = state_.coverage(i), d = in.demand[i];
-      if (c == d) shift_row(i, state_.weight(i), j);       // became exactly covered
-      if (c == d + 1) shift_row(i, -state_.weight(i), j);  // was exactly covered
-    }
+    for (RowIndex i : state_.instance().matrix.rows_of(j)) covered_once_more(i, j);
     refresh(j);
   }
   void after_deselect(ColumnIndex j) {
-    const Instance& in = state_.instance();
-    for (RowIndex i : in.matrix.rows_of(j)) {
-      const std::int32_t c = state_.coverage(i), d = in.demand[i];
-      if (c == d) shift_row(i, state_.weight(i), j);
-      if (c == d - 1) shift_row(i, -state_.weight(i), j);
-    }
+    for (RowIndex i : state_.instance().matrix.rows_of(j)) covered_once_less(i, j);
   }
-  // Call right after CoverState::swap(out, in). Only the rows of one of the two change coverage;
-  // the entries of `out` are no longer kept, those of `in` are recomputed.
   void after_swap(ColumnIndex out, ColumnIndex in) {
-    const Instance& instance = state_.instance();
-    const std::span<const RowIndex> rows_out = instance.matrix.rows_of(out);
-    const std::span<const RowIndex> rows_in = instance.matrix.rows_of(in);
-    std::size_t a = 0, b = 0;
-    while (a < rows_out.size() || b < rows_in.size()) {
-      if (b == rows_in.size() || (a < rows_out.size() && rows_out[a] < rows_in[b])) {
-        const RowIndex i = rows_out[a++];
-        const std::int32_t c = state_.coverage(i), d = instance.demand[i];
-        if (c == d) shift_row(i, state_.weight(i), in);
-        if (c == d - 1) shift_row(i, -state_.weight(i), in);
-      } else if (a == rows_out.size() || rows_in[b] < rows_out[a]) {
-        const RowIndex i = rows_in[b++];
-        const std::int32_t c = state_.coverage(i), d = instance.demand[i];
-        if (c == d) shift_row(i, state_.weight(i), in);
-        if (c == d + 1) shift_row(i, -state_.weight(i), in);
-      } else {
-        ++a;
-        ++b;
-      }
-    }
+    const CoverageMatrix& matrix = state_.instance().matrix;
+    for_each_in_one_only(
+        matrix.rows_of(out), matrix.rows_of(in), [&](RowIndex i) { covered_once_less(i, in); },
+        [&](RowIndex i) { covered_once_more(i, in); });
     refresh(in);
   }
   // Call after CoverState::add_conflict_weight(conflict, delta).
@@ -138,6 +110,17 @@ class PairInteractions {
     state_.swap_interactions(u, scratch_);
     std::copy(scratch_.begin(), scratch_.end(),
               value_.begin() + static_cast<std::ptrdiff_t>(offset(u)));
+  }
+  // Row i's coverage has just grown / shrunk by one: it became exactly covered, or stopped being.
+  void covered_once_more(RowIndex i, ColumnIndex skip) {
+    const std::int32_t c = state_.coverage(i), d = state_.instance().demand[i];
+    if (c == d) shift_row(i, state_.weight(i), skip);
+    if (c == d + 1) shift_row(i, -state_.weight(i), skip);
+  }
+  void covered_once_less(RowIndex i, ColumnIndex skip) {
+    const std::int32_t c = state_.coverage(i), d = state_.instance().demand[i];
+    if (c == d) shift_row(i, state_.weight(i), skip);
+    if (c == d - 1) shift_row(i, -state_.weight(i), skip);
   }
   // Row i entered (delta = w_i) or left (delta = -w_i) the exactly covered rows; the entries of
   // the selected columns of i but `skip` change by delta on i's columns.
