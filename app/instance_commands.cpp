@@ -11,6 +11,7 @@
 #include "analysis/checker.hpp"
 #include "analysis/solution_file.hpp"
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "app/exit_codes.hpp"
 #include "app/formulation_flags.hpp"
 #include "formulations/formulation.hpp"
@@ -198,8 +199,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--solver", args->solver, backend_help())->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "wall-clock limit in seconds")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "random seed (same seed, same result)")
-      ->capture_default_str();
+  add_seed_option(*cmd, args->seed, "random seed (same seed, same result)");
   cmd->add_option("--move-budget", args->move_budget,
                   "local-search: stop after this many moves (with a seed, the same bits on "
                   "every machine; --time-limit still applies)");

@@ -7,6 +7,7 @@
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 
@@ -107,7 +108,7 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--rotate", args->rotate,
                   "extra rotation of the mesh: RX RY RZ degrees (applied first, x then y then z)")
       ->expected(3);
-  cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
+  add_seed_option(*cmd, o.seed, "random seed");
   cmd->add_option("--time-limit", o.time_limit_seconds, "per solve, seconds")
       ->capture_default_str();
   cmd->add_option("--total-time-limit", o.total_time_limit_seconds,

@@ -220,6 +220,11 @@ const CatalogueCase kCases[] = {
      "osvp: error: --view-radius must be positive and finite, got -2", "{D}/plan"},
     {"nan_total_time_limit", "plan {D}/tetra.off --total-time-limit nan {P} -o {D}/plan", 1,
      "osvp: error: --total-time-limit must be positive", "{D}/plan"},
+    // CLI11 alone would read "-1" as 2^64 - 1 (strtoull) and plan with that seed.
+    {"negative_seed", "plan {D}/tetra.off --seed -1 {P} -o {D}/plan", 2,
+     "osvp: error: --seed: must be a decimal integer from 0 to 18446744073709551615, not '-1' (see --help)", "{D}/plan"},
+    {"zero_move_budget", "solve {T}/small-multicover.osvp --solver local-search --move-budget 0 --out {D}/out.json", 1,
+     "osvp: error: --move-budget must be at least 1", "{D}/out.json"},
     // Output paths.
     {"output_parent_is_a_file", "solve {T}/small-multicover.osvp --out {D}/file/out.json", 1,
      "osvp: error: {D}/file/out.json: cannot write: Not a directory", "{D}/file/out.json"},

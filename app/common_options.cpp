@@ -1,0 +1,23 @@
+#include "app/common_options.hpp"
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+
+namespace osvp {
+
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
+                             const std::string& description) {
+  const CLI::Validator decimal(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        const bool leading_zero = text.size() > 1 && text[0] == '0';
+        if (!text.empty() && error == std::errc() && stop == end && !leading_zero) return {};
+        return "must be a decimal integer from 0 to 18446744073709551615, not '" + text + "'";
+      },
+      "UINT");
+  return command.add_option("--seed", seed, description)->check(decimal)->capture_default_str();
+}
+
+}  // namespace osvp
