@@ -281,25 +281,9 @@ void Search::undo_to(std::size_t mark) {
 }
 
 void Search::offer_solution(const std::vector<ColumnIndex>& columns, const char* source) {
-  // Exact feasibility check before anything is trusted.
-  std::vector<char> chosen(static_cast<std::size_t>(n_), 0);
-  double cost = 0;
-  for (ColumnIndex j : columns) {
-    chosen[static_cast<std::size_t>(j.value())] = 1;
-    cost += model_.cost[j];
-  }
-  for (ColumnIndex j : model_.fixed_columns)
-    if (!chosen[static_cast<std::size_t>(j.value())]) return;
-  for (const auto& p : model_.conflicts)
-    if (chosen[static_cast<std::size_t>(p.first.value())] &&
-        chosen[static_cast<std::size_t>(p.second.value())])
-      return;
-  for (RowIndex i : index_range<RowIndex>(model_.num_rows())) {
-    std::int32_t c = 0;
-    for (ColumnIndex j : model_.matrix.columns_of(i))
-      c += chosen[static_cast<std::size_t>(j.value())];
-    if (c < model_.demand[i]) return;
-  }
+  const std::optional<double> feasible = cost_if_feasible(model_, columns);
+  if (!feasible) return;
+  const double cost = *feasible;
   if (cost < incumbent_cost_ - 1e-12 * std::max(1.0, std::abs(cost))) {
     incumbent_cost_ = cost;
     incumbent_ = columns;
@@ -832,13 +816,10 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
   const double everywhere = Search(model, whole).root_lp_bound();
   bool have = false, closed = true;
   if (options.initial_solution) {
-    CoverState state(model);
-    for (ColumnIndex j : *options.initial_solution)
-      if (j.value() >= 0 && j.value() < model.num_columns() && !state.is_selected(j))
-        state.select(j);
-    if (state.is_feasible()) {
-      best.columns = state.selected_columns();
-      best.objective = state.cost();
+    if (const std::optional<double> cost = cost_if_feasible(model, *options.initial_solution)) {
+      best.columns = *options.initial_solution;
+      std::sort(best.columns.begin(), best.columns.end());
+      best.objective = *cost;
       have = true;
     }
   }
@@ -875,7 +856,7 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
         r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible;
     closed = closed && region_closed;
     if (!region_closed && message.empty()) message = r.message;
-    bound = std::min(bound, r.status == SolveStatus::kInfeasible ? bound : r.lower_bound);
+    if (r.status != SolveStatus::kInfeasible) bound = std::min(bound, r.lower_bound);
     if (has_solution(r.status) && (!have || r.objective < best.objective)) {
       if (!have && r.statistic("time_first_incumbent", -1) >= 0)
         first = offset + r.statistic("time_first_incumbent");

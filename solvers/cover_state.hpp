@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -182,6 +183,12 @@ class CoverState {
   std::int32_t num_fixed_ = 0;
   std::int32_t fixed_selected_ = 0;
 };
+
+// The cost of `columns` when they are a feasible selection of the model (every index in range and
+// listed once, fixed columns in, demands met, no conflict violated), else nullopt. The solvers'
+// own check before they trust a selection from outside (an initial solution, a heuristic's);
+// analysis/checker.hpp re-checks every reported solution independently.
+std::optional<double> cost_if_feasible(const Instance& model, std::span<const ColumnIndex> columns);
 
 // For two sorted ranges without repeats: calls only_a(x) for every x of a not in b and only_b(x)
 // for every x of b not in a, in increasing order. A swap of columns u and v changes the coverage

@@ -28,7 +28,7 @@
 //   in the pair interactions. Measured side by side with a move budget (the same bits before
 //   and after) on 8 view models, 3 seeds, median of 3 alternating rounds: both changes together
 //   give 2.3-3.3 times the moves per second of CPU (geometric mean 2.75; knot1 alpha 5, |S| = 35,
-//   810 rows after presolve: 2.34), most of it from the one-pass swap.
+//   810 rows after presolve: 2.34).
 // - Breakout (Morris 1993) / guided local search: make the best move (ties at random) if it
 //   lowers the weighted penalty; otherwise raise the weights of the unsatisfied rows by 1 and of
 //   the violated conflicts by kConflictWeightStep = 2, and make it anyway if it keeps the

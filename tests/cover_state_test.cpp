@@ -76,6 +76,33 @@ TEST(CoverState, SwapEqualsDeselectThenSelect) {
   }
 }
 
+// Rows {0, 1}, {1, 2} (demand 2), {2}; columns 0-2 cost 1, 2, 4; conflict (0, 2).
+TEST(CoverState, CostIfFeasibleOnAHandCheckedInstance) {
+  Instance in =
+      make_unicost_instance("hand", CoverageMatrix::from_rows(3, {{ColumnIndex(0), ColumnIndex(1)},
+                                                                  {ColumnIndex(1), ColumnIndex(2)},
+                                                                  {ColumnIndex(2)}}));
+  in.cost = ColumnVector<double>{1.0, 2.0, 4.0};
+  in.demand[RowIndex(1)] = 2;
+  const auto cost = [&](std::vector<std::int32_t> v) {
+    std::vector<ColumnIndex> columns;
+    for (std::int32_t j : v) columns.emplace_back(j);
+    return cost_if_feasible(in, columns);
+  };
+  EXPECT_EQ(cost({1, 2}), 6.0);
+  EXPECT_EQ(cost({2, 1}), 6.0);              // order does not matter
+  EXPECT_EQ(cost({0, 1, 2}), 7.0);           // no conflicts yet
+  EXPECT_EQ(cost({0, 2}), std::nullopt);     // row 1 covered once, demand 2
+  EXPECT_EQ(cost({1, 2, 2}), std::nullopt);  // listed twice
+  EXPECT_EQ(cost({1, 2, 3}), std::nullopt);  // out of range
+  EXPECT_EQ(cost({-1, 1, 2}), std::nullopt);
+  in.conflicts = {{ColumnIndex(0), ColumnIndex(2)}};
+  EXPECT_EQ(cost({0, 1, 2}), std::nullopt);  // conflict violated
+  EXPECT_EQ(cost({1, 2}), 6.0);
+  in.fixed_columns = {ColumnIndex(0)};
+  EXPECT_EQ(cost({1, 2}), std::nullopt);  // fixed column 0 missing
+}
+
 TEST(CoverState, GainLossAndFeasibilityOnTheSmallInstance) {
   const Instance in = read_instance(testing::source_path("tests/data/small-multicover.osvp"));
   CoverState state(in);
