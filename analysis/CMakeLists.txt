@@ -10,6 +10,7 @@ add_library(osvp_analysis STATIC
   capture/transforms_json.cpp
   checked_solve.cpp
   checker.cpp
+  data_root.cpp
   evaluation/coverage_proxies.cpp
   path/edge_cost.cpp
   path/open_path.cpp
@@ -30,6 +31,7 @@ add_library(osvp_analysis STATIC
   study/tables.cpp
 )
 target_compile_definitions(osvp_analysis PRIVATE
+  OSVP_DEFAULT_DATA_ROOT="${CMAKE_SOURCE_DIR}/../shared"
   OSVP_OCTOMAP_VERSION="${octomap_VERSION}"
   OSVP_ASSIMP_VERSION="${assimp_VERSION}"
   OSVP_NLOPT_VERSION="${NLopt_VERSION}")

@@ -1,8 +1,10 @@
-// Helpers for benchmark programs: locating ../shared, timing with medians, table printing, and
-// the options several programs share on their CLI11 command lines.
+// Helpers for benchmark programs: optional data under the data root (analysis/data_root.hpp),
+// timing with medians, table printing, and the options several programs share on their CLI11
+// command lines.
 #pragma once
 
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -18,12 +20,19 @@
 #include <string>
 #include <system_error>
 #include <vector>
+#include "analysis/data_root.hpp"
 
 namespace osvp::bench {
 
-inline std::string shared_dir() {
-  const char* env = std::getenv("OSVP_SHARED");
-  return env != nullptr ? env : OSVP_SHARED_DIR;
+// DATA_ROOT/relative (analysis/data_root.hpp); a missing file ends the program with the one-line
+// message that says what it is and how to get it, and exit code 2.
+inline std::string data_file(const std::string& relative) {
+  try {
+    return osvp::data_file(relative);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::exit(2);
+  }
 }
 
 struct KnownOptimum {
@@ -33,11 +42,11 @@ struct KnownOptimum {
 };
 
 inline std::vector<KnownOptimum> known_optima() {
-  std::ifstream in(shared_dir() + "/benchmarks/known-optima.tsv");
+  const std::string file = data_file("benchmarks/known-optima.tsv");
+  std::ifstream in(file);
   if (!in) {
-    std::cerr << "cannot open " << shared_dir()
-              << "/benchmarks/known-optima.tsv (set OSVP_SHARED)\n";
-    std::exit(1);
+    std::cerr << "cannot open " << file << "\n";
+    std::exit(2);
   }
   std::vector<KnownOptimum> out;
   std::string line;
@@ -65,13 +74,13 @@ struct MeshEntry {
   std::string name, file;
 };
 
-// The public meshes of meshes.tsv, as files in `cache`.
+// The public meshes of benchmarks/meshes.tsv (the repository's list), as files in `cache`.
 inline std::vector<MeshEntry> mesh_table(const std::string& cache) {
-  std::ifstream in(shared_dir() + "/benchmarks/meshes.tsv");
+  const std::string table = std::string(OSVP_SOURCE_DIR) + "/benchmarks/meshes.tsv";
+  std::ifstream in(table);
   if (!in) {
-    std::fprintf(stderr, "cannot open %s/benchmarks/meshes.tsv (set OSVP_SHARED)\n",
-                 shared_dir().c_str());
-    std::exit(1);
+    std::fprintf(stderr, "cannot open %s\n", table.c_str());
+    std::exit(2);
   }
   std::vector<MeshEntry> out;
   std::string line;
@@ -240,7 +249,7 @@ inline CLI::Option* add_meshes_option(CLI::App& app, std::string& cache,
 inline CLI::Option* add_views_file_option(CLI::App& app, std::string& file,
                                           const std::string& description) {
   return app.add_option("--views", file, description)
-      ->check(CLI::ExistingFile)
+      ->check(CLI::ExistingFile | CLI::Range(1, 1000))
       ->capture_default_str();
 }
 

@@ -3,7 +3,7 @@
 // the public meshes.
 // Usage: osvp_bench_capture [--repeats N] [--meshes DIR]
 //   --repeats  median over N runs (default 5); a render time is the median over 8 views of the
-//              authors' set and the repeats
+//              144 candidates and the repeats
 //   --meshes   the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
 //              ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes); missing meshes are skipped
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "benchmarks/bench_support.hpp"
 #include "instances/base/error.hpp"
 #include "instances/mesh/builtin_shapes.hpp"
+#include "instances/visibility/instance_builder.hpp"
 #include "instances/mesh/mesh_loader.hpp"
 #include "instances/mesh/normalization.hpp"
 #include "instances/views/view_space.hpp"
@@ -44,12 +45,12 @@ int main(int argc, char** argv) {
       "osvp_bench_capture");
   bench::add_repeats_option(app, repeats,
                             "median over N runs; a render time is the median over 8 views of the "
-                            "authors' set and the repeats");
+                            "144 candidates and the repeats");
   bench::add_meshes_option(app, cache, "; missing meshes are skipped");
   bench::parse_command_line(app, argc, argv);
   try {
     const auto directions =
-        read_view_directions(bench::shared_dir() + "/reference/hemisphere/144.txt");
+        make_view_space("144", 3.0).directions;
     std::vector<CameraPose> render_views;
     for (std::size_t v = 0; v < directions.size(); v += 18)
       render_views.push_back(look_at(3 * directions[v]));
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       evaluation_views.push_back(3 * directions[k * directions.size() / 40]);
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     std::printf(
-        "640 x 480, %zu views of the authors' set, median of %d runs; all threads = %u; coverage "
+        "640 x 480, %zu views of the 144 candidates, median of %d runs; all threads = %u; coverage "
         "proxies of %zu views at grid 50 (voxelize + visibility + proxies)\n\n",
         render_views.size(), repeats, cores, evaluation_views.size());
     std::printf(

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   int own_proved = 0, cbc_proved = 0, correct = 0, total = 0;
   for (const auto& k : bench::known_optima()) {
     if (!std::regex_search(k.name, pattern)) continue;
-    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     SolverOptions options;
     options.time_limit_seconds = time_limit;
     SolverOptions cbc_options = options;

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
   std::vector<double> gaps;
   for (const auto& k : bench::known_optima()) {
-    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     GreedyBackend greedy;
     Solution s;
     const double t = bench::median_seconds(repeats, [&] { s = solve_checked(greedy, in, {}); });

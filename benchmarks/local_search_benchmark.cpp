@@ -112,7 +112,7 @@ void known_optima_table(const Args& args) {
   std::map<std::string, double> found;
   for (const auto& k : bench::known_optima()) {
     if (!std::regex_match(k.name, pattern)) continue;
-    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     const Solution s =
         run(in, is_unicost_kind(k.kind) ? args.unicost_limit : args.weighted_limit, args.seed);
     const double gap = has_solution(s.status) ? 100.0 * (s.objective - k.best) / k.best : NAN;

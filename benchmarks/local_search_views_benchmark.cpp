@@ -15,7 +15,7 @@
 //   --seed N         the first seed of the local search
 //   --seeds K        run seeds seed .. seed+K-1 per instance; the row shows the worst seed (largest
 //                    gap, then the latest time to best) and the counts how many seeds were optimal
-//   --views FILE     view directions (default ../shared/reference/hemisphere/144.txt)
+//   --views FILE     N (osvp's Tammes set, default 144) or a file of view directions
 //   --no-presolve    run the local search on the model without presolve
 //   --dump DIR       also write each model at the searched beta to DIR/<mesh>-a<alpha>.osvp and its
 //                    proved optimum to DIR/optima.tsv, so that --models can rerun without the
@@ -103,8 +103,7 @@ void run_model(const ViewModel& vm, double limit, std::int64_t budget, std::uint
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string cache = bench::default_mesh_cache(), filter = ".",
-              views = bench::shared_dir() + "/reference/hemisphere/144.txt", dump, models;
+  std::string cache = bench::default_mesh_cache(), filter = ".", views = "144", dump, models;
   int alpha_lo = 1, alpha_hi = 7, seeds = 1;
   double limit = 0.1;
   std::int64_t budget = -1;
@@ -123,7 +122,9 @@ int main(int argc, char** argv) {
       ->type_name("K")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  bench::add_views_file_option(app, views, "view directions, one unit vector a line");
+  bench::add_views_file_option(app, views,
+                               "N (osvp's Tammes set of N views) or a file of unit vectors, one a "
+                               "line (e.g. the authors' $OSVP_DATA/reference/hemisphere/144.txt)");
   app.add_flag("--no-presolve", no_presolve, "run the local search on the model without presolve");
   app.add_option("--dump", dump,
                  "also write each model at the searched beta and its proved optimum to DIR (for "

@@ -95,7 +95,7 @@ void lp_table(int repeats, const std::string& only) {
   int rows_printed = 0;
   for (const auto& k : bench::known_optima()) {
     if (!in_lp_set(k.name) || (!only.empty() && k.name.rfind(only, 0) != 0)) continue;
-    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     const std::string lp_file = dir + "/" + k.name + ".lp";
     write_instance(in, lp_file);
     const CbcLp cbc = cbc_lp(lp_file, repeats);
@@ -199,7 +199,7 @@ void presolve_table(int repeats) {
   for (const char* name : {"scp41", "scpa1", "scpd1", "scpnre1", "rail507"}) {
     for (const auto& k : bench::known_optima())
       if (k.name == name)
-        presolve_row(read_instance(bench::shared_dir() + "/benchmarks/" + k.file), repeats);
+        presolve_row(read_instance(bench::data_file("benchmarks/" + k.file)), repeats);
   }
 }
 

@@ -2,7 +2,7 @@
 // Usage: osvp_bench_path [--seeds N] [--model protocol|shortest] [--time-limit S]
 //                        [--sizes 10,20,...] [--sources random,144.txt,spread]
 //   Two sources of views: uniform random points on the upper hemisphere of radius 3, and random
-//   subsets of the reference 144-view set (hemisphere/144.txt scaled by 3), plain or spread out
+//   subsets of osvp's 144-view candidate set (radius 3), plain or spread out
 //   (a minimum separation, like the planner's beta constraints; at 50-60 views no separation
 //   above the set's own leaves enough views, so "spread" equals "144.txt" there). For every size
 //   and seed: shortest_open_path with the default options (exact up to 60 views), and the heuristic
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "analysis/path/open_path.hpp"
+#include "instances/visibility/instance_builder.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "instances/base/random.hpp"
 
@@ -42,16 +43,7 @@ Points random_hemisphere(std::int32_t n, std::uint64_t seed) {
 }
 
 Points reference_views() {
-  const std::string file = osvp::bench::shared_dir() + "/reference/hemisphere/144.txt";
-  std::ifstream in(file);
-  if (!in) {
-    std::fprintf(stderr, "cannot open %s (set OSVP_SHARED)\n", file.c_str());
-    std::exit(1);
-  }
-  Points points;
-  double x, y, z;
-  while (in >> x >> y >> z) points.emplace_back(3 * x, 3 * y, 3 * z);
-  return points;
+  return osvp::make_view_space("144", 3.0).positions();
 }
 
 Points reference_subset(const Points& all, std::int32_t n, std::uint64_t seed) {

@@ -12,7 +12,7 @@
 //   --filter REGEX  only meshes whose name matches (std::regex_search)
 //   --alphas LO-HI  the alphas run in turn
 //   --time-limit S  seconds per probe, own and CBC (default 600)
-//   --views FILE    view directions (default ../shared/reference/hemisphere/144.txt)
+//   --views FILE    N (osvp's Tammes set, default 144) or a file of view directions
 //   --probes        also print a table of every probe
 #include <cstdio>
 #include <regex>
@@ -28,8 +28,7 @@
 
 int main(int argc, char** argv) {
   using namespace osvp;
-  std::string cache = bench::default_mesh_cache(), filter = ".",
-              views = bench::shared_dir() + "/reference/hemisphere/144.txt";
+  std::string cache = bench::default_mesh_cache(), filter = ".", views = "144";
   int alpha_lo = 1, alpha_hi = 7;
   double time_limit = 600;
   bool print_probes = false;
@@ -39,7 +38,9 @@ int main(int argc, char** argv) {
       "osvp_bench_exact_views");
   bench::add_mesh_and_alpha_options(app, cache, filter, alpha_lo, alpha_hi);
   bench::add_time_limit_option(app, time_limit, "seconds per probe, own and CBC");
-  bench::add_views_file_option(app, views, "view directions, one unit vector a line");
+  bench::add_views_file_option(app, views,
+                               "N (osvp's Tammes set of N views) or a file of unit vectors, one a "
+                               "line (e.g. the authors' $OSVP_DATA/reference/hemisphere/144.txt)");
   app.add_flag("--probes", print_probes, "also print a table of every probe");
   bench::parse_command_line(app, argc, argv);
   const std::regex pattern(filter);

@@ -3,7 +3,8 @@
 // identical visible sets; plus the hemisphere Tammes solver for N = 144.
 // Usage: osvp_bench_visibility [--repeats N] [--views FILE] [--threads T] [--meshes DIR]
 //   --repeats  median wall time of N runs of each implementation (default 3)
-//   --views    view directions (default ../shared/reference/hemisphere/144.txt, the paper's set)
+//   --views    N (osvp's Tammes set, default 144) or a file of view directions (the authors' set:
+//   $OSVP_DATA/reference/hemisphere/144.txt)
 //   --threads  threads of the fast implementation (default 0: all cores)
 //   --meshes   the mesh cache of scripts/fetch-meshes.sh (default $OSVP_MESH_CACHE, else
 //              ${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes)
@@ -34,14 +35,15 @@ using namespace osvp;
 int main(int argc, char** argv) {
   int repeats = 3;
   int threads = 0;
-  std::string views_file = bench::shared_dir() + "/reference/hemisphere/144.txt";
+  std::string views_file = "144";
   std::string cache = bench::default_mesh_cache();
   CLI::App app(
       "Visibility stage on the 12 public meshes: OctoMap castRay (reference) against the fast "
       "implementation, and the hemisphere Tammes solver for N = 144",
       "osvp_bench_visibility");
   bench::add_repeats_option(app, repeats, "median wall time of N runs of each implementation");
-  bench::add_views_file_option(app, views_file, "view directions (the paper's set by default)");
+  bench::add_views_file_option(app, views_file,
+                               "N (osvp's Tammes set) or a file of view directions");
   app.add_option("--threads", threads, "threads of the fast implementation (0: all cores)")
       ->type_name("T")
       ->check(CLI::Range(0, 1024))

@@ -35,3 +35,6 @@ target_include_directories(osvp_instances PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OSVP_
 target_link_libraries(osvp_instances PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
 # The visibility stage (mesh -> voxels -> views -> visibility): assimp, OctoMap, NLopt, threads.
 target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt Threads::Threads)
+# Generator of the shipped Tammes view sets (views/tammes_table.inc); not run by the build.
+add_executable(osvp_tammes_table views/tammes_table_main.cpp)
+target_link_libraries(osvp_tammes_table PRIVATE osvp_instances)

@@ -1,7 +1,9 @@
 // osvp_paper: regenerates the analogues of the paper's tables and figure data from the public
 // meshes (run through paper/regenerate.sh, which also draws the figures with gnuplot).
 //
-// Usage: osvp_paper --meshes DIR --shared DIR --out DIR [--only REGEX] [--alphas 1-7]
+// Usage: osvp_paper --meshes DIR [--views authors|N] --out DIR [--only REGEX] [--alphas 1-7]
+//   --views authors (default): the paper's 144 views and PRV patterns, read from the data root
+//   ($OSVP_DATA/reference/hemisphere/, analysis/data_root.hpp); N: osvp's own Tammes set.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -20,13 +22,12 @@ int main(int argc, char** argv) {
   using namespace osvp;
   paper::PaperConfig config;
   config.out_dir = "paper/out";
-  config.shared_dir = "../shared";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--meshes")
       config.mesh_cache = v;
-    else if (a == "--shared")
-      config.shared_dir = v;
+    else if (a == "--views")
+      config.views = v;
     else if (a == "--out")
       config.out_dir = v;
     else if (a == "--only")
@@ -43,6 +44,11 @@ int main(int argc, char** argv) {
       std::cerr << "osvp_paper: unknown option " << a << "\n";
       return 2;
     }
+  }
+  if (config.views != "authors" &&
+      config.views.find_first_not_of("0123456789") != std::string::npos) {
+    std::cerr << "osvp_paper: --views wants authors or a number of views\n";
+    return 2;
   }
   if (config.mesh_cache.empty()) {
     std::cerr << "osvp_paper: --meshes DIR is required (scripts/fetch-meshes.sh prints it)\n";

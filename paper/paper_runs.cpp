@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "analysis/data_root.hpp"
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"
 #include "instances/base/atomic_file.hpp"
@@ -25,7 +26,7 @@ struct MeshFile {
 };
 
 std::vector<MeshFile> public_meshes(const PaperConfig& c) {
-  const std::string table = c.shared_dir + "/benchmarks/meshes.tsv";
+  const std::string table = std::string(OSVP_SOURCE_DIR) + "/benchmarks/meshes.tsv";
   std::ifstream in(table);
   if (!in) throw InputError(table, 0, "cannot open the public mesh list");
   std::vector<MeshFile> out;
@@ -47,16 +48,15 @@ std::vector<MeshFile> public_meshes(const PaperConfig& c) {
   return out;
 }
 
-// The paper's view space: the authors' 144 set when the shared patterns are there.
+// The candidate view set: the authors' 144.txt from the data root, or osvp's Tammes set.
 std::string view_set(const PaperConfig& c) {
-  const std::string f = c.shared_dir + "/reference/hemisphere/144.txt";
-  return std::filesystem::exists(f) ? f : "144";
+  return c.views == "authors" ? data_file("reference/hemisphere/144.txt") : c.views;
 }
 
-// The PRV pattern of n views: the authors' hemisphere/n.txt when it exists, else Tammes n.
+// The PRV pattern of n views: the authors' N.txt from the data root, or Tammes n ("").
 std::string pattern_for(const PaperConfig& c, int n) {
-  const std::string f = c.shared_dir + "/reference/hemisphere/" + std::to_string(n) + ".txt";
-  return std::filesystem::exists(f) ? f : "";
+  return c.views == "authors" ? data_file("reference/hemisphere/" + std::to_string(n) + ".txt")
+                              : "";
 }
 
 std::vector<Eigen::Vector3d> positions_of(const PlanResult& plan) {

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates paper/out/ (tables as Markdown and LaTeX, figures as PNG and PDF) from nothing but
 # the public meshes: set-up, build, fetch the meshes, run the experiments, draw the figures.
-#   paper/regenerate.sh [--only REGEX] [--alphas LO-HI]
+#   paper/regenerate.sh [--only REGEX] [--alphas LO-HI] [--views authors|N]
+# The default --views authors reads the paper authors' view patterns from the data root
+# ($OSVP_DATA, else ../shared beside the repository; see analysis/data_root.hpp); --views 144 uses
+# osvp's own Tammes set and needs no data.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
@@ -11,7 +14,7 @@ cache=$(scripts/fetch-meshes.sh | tail -n 1)
 out=paper/out
 rm -rf "$out.new"
 mkdir -p "$out.new/figures"
-build/release/paper/osvp_paper --meshes "$cache" --shared ../shared --out "$out.new" "$@"
+build/release/paper/osvp_paper --meshes "$cache" --out "$out.new" "$@"
 for gp in views_movement ablation baselines prior_quality; do
   gnuplot -e "out='$out.new'" "paper/figures/$gp.gp"
 done

@@ -3,7 +3,7 @@
 #
 #   scripts/fetch-meshes.sh [MESHES_TSV]
 #
-# MESHES_TSV defaults to ../shared/benchmarks/meshes.tsv beside the repository root. Each row
+# MESHES_TSV defaults to the repository's benchmarks/meshes.tsv. Each row
 # names a Debian package and a path inside it; a path "ARCHIVE:MEMBER" is a member of a tarball
 # inside the package. The script downloads each package once (apt-get download, no root needed),
 # unpacks it with dpkg -x in a temporary directory, extracts the mesh, checks its sha256 against
@@ -15,7 +15,7 @@
 set -eu
 
 repo_root=$(cd "$(dirname "$0")/.." && pwd)
-table=${1:-"$repo_root/../shared/benchmarks/meshes.tsv"}
+table=${1:-"$repo_root/benchmarks/meshes.tsv"}
 cache=${OSVP_MESH_CACHE:-"${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes"}
 
 fail() {

@@ -2,6 +2,7 @@
 add_executable(osvp_tests
   test_support.cpp
   checker_test.cpp
+  data_root_test.cpp
   cli_test.cpp
   cover_state_test.cpp
   beta_search_test.cpp
@@ -34,7 +35,6 @@ add_executable(osvp_tests
 target_link_libraries(osvp_tests PRIVATE osvp_analysis GTest::gtest GTest::gtest_main)
 target_compile_definitions(osvp_tests PRIVATE
   OSVP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  OSVP_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   OSVP_BINARY="$<TARGET_FILE:osvp>")
 add_dependencies(osvp_tests osvp)
 include(GoogleTest)

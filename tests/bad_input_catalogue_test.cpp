@@ -92,7 +92,7 @@ void write_inputs(const TempDir& d) {
 std::string expand(std::string s, const TempDir& d) {
   const std::pair<const char*, std::string> keys[] = {
       {"{D}", d.path()},
-      {"{S}", testing::shared_path("benchmarks")},
+      {"{S}", testing::data_path("benchmarks")},
       {"{T}", testing::source_path("tests/data")},
       {"{P}", "--grid 8 --views 20 --time-limit 5"}};
   for (const auto& [key, value] : keys)

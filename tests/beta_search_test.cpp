@@ -18,13 +18,11 @@
 namespace osvp {
 namespace {
 
-// Views: the authors' 40-view pattern at radius 3. Elements: random directions; a view sees an
+// Views: osvp's 40-view Tammes set at radius 3. Elements: random directions; a view sees an
 // element when their angle is below 50 degrees (a stand-in for visibility of a convex object).
 Instance cap_instance(std::uint64_t seed, int elements) {
-  std::ifstream in(testing::shared_path("reference/hemisphere/40.txt"));
   std::vector<Eigen::Vector3d> views;
-  double x, y, z;
-  while (in >> x >> y >> z) views.push_back(3.0 * Eigen::Vector3d(x, y, z).normalized());
+  for (const auto& d : testing::tammes_directions(40)) views.push_back(3.0 * d);
   Random rng(seed);
   std::vector<std::vector<ColumnIndex>> rows;
   std::vector<Eigen::Vector3d> centres;

@@ -18,12 +18,12 @@ int count_lines(const std::string& s) {
 TEST(Cli, SolveWritesAVerifiableSolution) {
   TempDir dir;
   const std::string sol = dir.file("s.json");
-  const auto r = run_osvp("solve '" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+  const auto r = run_osvp("solve '" + testing::data_path("benchmarks/orlib/scp41.txt") +
                           "' --solver greedy --out '" + sol + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("status     feasible"), std::string::npos) << r.out;
   const auto v =
-      run_osvp("verify '" + testing::shared_path("benchmarks/orlib/scp41.txt") + "' '" + sol + "'");
+      run_osvp("verify '" + testing::data_path("benchmarks/orlib/scp41.txt") + "' '" + sol + "'");
   EXPECT_EQ(v.exit_code, 0) << v.err;
   EXPECT_EQ(v.out.rfind("ok: feasible", 0), 0u) << v.out;
 }
@@ -31,7 +31,7 @@ TEST(Cli, SolveWritesAVerifiableSolution) {
 TEST(Cli, VerifyRejectsATamperedSolution) {
   TempDir dir;
   const std::string sol = dir.file("s.json");
-  const std::string inst = testing::shared_path("benchmarks/orlib/scp41.txt");
+  const std::string inst = testing::data_path("benchmarks/orlib/scp41.txt");
   ASSERT_EQ(run_osvp("solve '" + inst + "' --out '" + sol + "'").exit_code, 0);
   std::string text = testing::read_text(sol);
   const auto p = text.find("\"columns\": [");
@@ -69,7 +69,7 @@ TEST_P(CliErrorTest, OneLineAndExitCode) {
   for (auto p = args.find("{D}"); p != std::string::npos; p = args.find("{D}"))
     args.replace(p, 3, dir.path());
   for (auto p = args.find("{S}"); p != std::string::npos; p = args.find("{S}"))
-    args.replace(p, 3, testing::shared_path("benchmarks"));
+    args.replace(p, 3, testing::data_path("benchmarks"));
   const auto r = run_osvp(args);
   EXPECT_EQ(r.exit_code, c.exit_code) << r.out << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
@@ -115,7 +115,7 @@ TEST(Cli, ConvertWritesEveryFormat) {
   TempDir dir;
   for (const char* ext : {"osvp", "txt", "mps", "lp", "mtx"}) {
     const std::string out = dir.file(std::string("x.") + ext);
-    const auto r = run_osvp("convert '" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+    const auto r = run_osvp("convert '" + testing::data_path("benchmarks/orlib/scp41.txt") +
                             "' '" + out + "'");
     EXPECT_EQ(r.exit_code, 0) << ext << r.err;
     EXPECT_TRUE(std::filesystem::file_size(out) > 1000) << ext;

@@ -1,5 +1,5 @@
 // Distance constraints: hand-computed conflict sets and breakpoints, and the exactness of the
-// breakpoints under the floating-point predicate on the authors' 144-view hemisphere.
+// breakpoints under the floating-point predicate on osvp's 144-view hemisphere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,10 +57,8 @@ TEST(DistanceConstraints, BreakpointsByHand) {
 }
 
 std::vector<Eigen::Vector3d> hemisphere_144() {
-  std::ifstream in(testing::shared_path("reference/hemisphere/144.txt"));
   std::vector<Eigen::Vector3d> points;
-  double x, y, z;
-  while (in >> x >> y >> z) points.emplace_back(3 * x, 3 * y, 3 * z);  // radius 3 object units
+  for (const auto& d : testing::tammes_directions(144)) points.push_back(3 * d);  // radius 3
   return points;
 }
 

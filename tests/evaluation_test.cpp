@@ -23,9 +23,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::vector<Eigen::Vector3d> authors_positions() {
-  const auto directions =
-      read_view_directions(testing::shared_path("reference/hemisphere/144.txt"));
+std::vector<Eigen::Vector3d> candidate_positions() {
+  const auto directions = testing::tammes_directions(144);
   std::vector<Eigen::Vector3d> positions;
   for (const auto& d : directions) positions.push_back(3 * d);
   return positions;
@@ -105,7 +104,7 @@ TEST(CoverageProxies, TheHemisphereViewsSeeTheSphereButItsBottomCap) {
   // measured share lies in the bracket and below the exact value; everything at least 15 degrees
   // inside some view's cap, which includes the whole upper hemisphere, is seen.
   const TriangleMesh sphere = normalized("sphere");
-  const auto positions = authors_positions();
+  const auto positions = candidate_positions();
   const CoverageProxies p = evaluate_views_on_mesh(sphere, positions, 1, EvaluationOptions{});
   const SurfaceVoxels voxels = voxelize_surface(sphere, grid_resolution(50));
   ASSERT_EQ(p.true_voxels, voxels.size());
@@ -230,7 +229,7 @@ TEST(CoverageProxies, CandidateViewsSeeWhatThePlannersInstanceSays) {
   // the instance's row sizes.
   InstanceBuildOptions build;
   build.mesh = "builtin:default";
-  build.views = testing::shared_path("reference/hemisphere/144.txt");
+  build.views = "144";
   const BuiltInstance built = build_visibility_instance(build);
   const auto positions = built.views.positions();
   std::vector<CameraPose> poses;

@@ -84,7 +84,7 @@ TEST(Exact, ProvesTheKnownOptimaOfQuickBenchmarks) {
     const bool quick = k.name.rfind("scp4", 0) == 0 || k.name.rfind("scpe", 0) == 0 ||
                        k.name == "stn9" || k.name == "stn15" || k.name == "stn27";
     if (!quick) continue;
-    const Instance in = read_instance(testing::shared_path("benchmarks/" + k.file));
+    const Instance in = read_instance(testing::data_path("benchmarks/" + k.file));
     SolverOptions options;
     options.time_limit_seconds = 60;
     const Solution s = solve_checked(exact, in, options);
@@ -105,7 +105,7 @@ TEST(Exact, TimeLimitReturnsIncumbentBoundAndGap) {
   BranchAndBoundBackend exact;
   SolverOptions options;
   options.time_limit_seconds = 0.3;
-  const Instance in = read_instance(testing::shared_path("benchmarks/steiner/data.81"));
+  const Instance in = read_instance(testing::data_path("benchmarks/steiner/data.81"));
   const Solution s = solve_checked(exact, in, options);
   EXPECT_EQ(s.status, SolveStatus::kFeasible) << "stn81 cannot be proved in 0.3 s";
   EXPECT_GE(s.objective, 61.0);

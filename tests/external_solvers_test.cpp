@@ -74,7 +74,7 @@ TEST(ExternalSolvers, AgreeWithBruteForceOnRandomMultiCoverWithConflicts) {
 }
 
 TEST(ExternalSolvers, SolveSteiner9) {
-  expect_solvers_agree(read_instance(testing::shared_path("benchmarks/steiner/data.9")), 5.0);
+  expect_solvers_agree(read_instance(testing::data_path("benchmarks/steiner/data.9")), 5.0);
 }
 
 }  // namespace

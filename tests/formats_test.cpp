@@ -66,7 +66,7 @@ TEST(NativeFormat, RoundTripIsLossless) {
 }
 
 TEST(OrlibFormat, ReadsScp41) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   EXPECT_EQ(in.name, "scp41");
   EXPECT_EQ(in.num_rows(), 200);
   EXPECT_EQ(in.num_columns(), 1000);
@@ -80,7 +80,7 @@ TEST(OrlibFormat, ReadsScp41) {
 }
 
 TEST(OrlibFormat, ReadsRailColumnFormat) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/rail507.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/rail507.txt"));
   EXPECT_EQ(in.num_rows(), 507);
   EXPECT_EQ(in.num_columns(), 63009);
   EXPECT_EQ(in.matrix.num_nonzeros(), 409349);
@@ -92,19 +92,19 @@ TEST(OrlibFormat, ReadsRailColumnFormat) {
 }
 
 TEST(OrlibFormat, ReadsUnsortedCyclicRows) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scpcyc06.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scpcyc06.txt"));
   EXPECT_EQ(in.num_rows(), 240);
   EXPECT_EQ(in.num_columns(), 192);
   EXPECT_TRUE(in.is_unicost());
 }
 
 TEST(SteinerFormat, ReadsTriples) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/steiner/data.81"));
+  const Instance in = read_instance(testing::data_path("benchmarks/steiner/data.81"));
   EXPECT_EQ(in.name, "stn81");
   EXPECT_EQ(in.num_columns(), 81);
   EXPECT_EQ(in.num_rows(), 1080);
   for (RowIndex i : index_range<RowIndex>(in.num_rows())) EXPECT_EQ(in.matrix.row_size(i), 3);
-  const Instance small = read_instance(testing::shared_path("benchmarks/steiner/data.9"));
+  const Instance small = read_instance(testing::data_path("benchmarks/steiner/data.9"));
   EXPECT_EQ(testing::brute_force_optimum(small), 5.0);  // known optimum of stn9
 }
 
@@ -112,7 +112,7 @@ TEST(OrlibFormat, RoundTripOfEveryRowFormatBenchmark) {
   TempDir dir;
   for (const auto& k : testing::known_optima()) {
     if (k.kind == "rail" || k.kind == "steiner") continue;
-    const Instance in = read_instance(testing::shared_path("benchmarks/" + k.file));
+    const Instance in = read_instance(testing::data_path("benchmarks/" + k.file));
     write_instance(in, dir.file("x.txt"));
     expect_same_instance(in, read_instance(dir.file("x.txt")), false);
   }
@@ -132,7 +132,7 @@ TEST(OrlibFormat, RefusesWhatItCannotRepresent) {
 
 TEST(MatrixMarket, RoundTripThroughCholmod) {
   TempDir dir;
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   write_instance(in, dir.file("a.mtx"));
   const std::string text = testing::read_text(dir.file("a.mtx"));
   EXPECT_EQ(text.rfind("%%MatrixMarket matrix coordinate pattern general", 0), 0u)
@@ -145,11 +145,11 @@ TEST(MatrixMarket, RoundTripThroughCholmod) {
 TEST(FormatDetection, ByContentAndName) {
   EXPECT_EQ(detect_input_format(testing::source_path("tests/data/small-multicover.osvp")),
             InstanceFormat::kNative);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/steiner/data.27")),
+  EXPECT_EQ(detect_input_format(testing::data_path("benchmarks/steiner/data.27")),
             InstanceFormat::kSteiner);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/rail507.txt")),
+  EXPECT_EQ(detect_input_format(testing::data_path("benchmarks/orlib/rail507.txt")),
             InstanceFormat::kOrlibRail);
-  EXPECT_EQ(detect_input_format(testing::shared_path("benchmarks/orlib/scpe1.txt")),
+  EXPECT_EQ(detect_input_format(testing::data_path("benchmarks/orlib/scpe1.txt")),
             InstanceFormat::kOrlibRows);
   EXPECT_EQ(detect_output_format("a/b.lp"), InstanceFormat::kLp);
   EXPECT_THROW(detect_output_format("a/b.docx"), InputError);

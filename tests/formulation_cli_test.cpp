@@ -22,7 +22,7 @@ std::string small() {
   return quoted(testing::source_path("tests/data/small-multicover.osvp"));
 }
 std::string scp41() {
-  return quoted(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  return quoted(testing::data_path("benchmarks/orlib/scp41.txt"));
 }
 
 std::optional<double> cbc_optimum(const std::string& lp_file) {

@@ -95,7 +95,7 @@ TEST(Formulation, PaperFilterKeepsRowsSeenByMoreThanThreshold) {
   o.filter_threshold = 3;
   EXPECT_EQ(kept(formulate(raw_instance(), o)), (std::vector<std::int32_t>{0}));
   // The paper's defaults on a real scale: threshold 20 on scp41 keeps the rows with > 20 columns.
-  const Instance scp41 = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance scp41 = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   FormulationOptions paper;
   paper.row_filter = RowFilter::kPaperCompatible;
   const FormulatedModel g = formulate(scp41, paper);
@@ -144,7 +144,7 @@ TEST(Formulation, BetaAddsTheProtocolsDistanceConflicts) {
 
 TEST(Formulation, ParametersThatDoNotApplyAreRejected) {
   const Instance raw = raw_instance();
-  const Instance orlib = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance orlib = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   FormulationOptions beta;
   beta.beta = 2;
   EXPECT_EQ(formulation_error(orlib, beta),
@@ -168,7 +168,7 @@ TEST(Formulation, ParametersThatDoNotApplyAreRejected) {
 }
 
 TEST(Formulation, OrLibraryInstancesFormulateToThemselvesAndTakeAStartByIndex) {
-  const Instance raw = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance raw = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   const FormulatedModel f = formulate(raw, {});
   EXPECT_EQ(f.model.matrix, raw.matrix);
   EXPECT_EQ(f.model.cost, raw.cost);

@@ -78,7 +78,7 @@ TEST(Greedy, FeasibleOnRandomMultiCoverAndNeverBelowTheOptimum) {
 TEST(Greedy, DeterministicAndNeverBelowKnownOptima) {
   for (const auto& k : testing::known_optima()) {
     if (k.name == "rail507") continue;  // large; covered by the benchmark
-    const Instance in = read_instance(testing::shared_path("benchmarks/" + k.file));
+    const Instance in = read_instance(testing::data_path("benchmarks/" + k.file));
     GreedyBackend greedy;
     const Solution a = solve_checked(greedy, in, {});
     ASSERT_EQ(a.status, SolveStatus::kFeasible) << k.name;

@@ -294,7 +294,7 @@ TEST(LocalSearch, ReachesTheBruteForceOptimumOnSmallViewPlanningStandIns) {
 TEST(LocalSearch, ReachesTheProvedOptimumOnABuiltinShapeViewPlanningModel) {
   InstanceBuildOptions build;
   build.mesh = "builtin:default";
-  build.views = testing::shared_path("reference/hemisphere/144.txt");
+  build.views = "144";
   build.grid = 20;
   const Instance raw = build_visibility_instance(build).instance;
   for (const int alpha : {2, 4}) {
@@ -360,7 +360,7 @@ TEST(LocalSearch, IncrementalStateEqualsARecomputationAfterEveryMove) {
 }
 
 TEST(LocalSearch, SameSeedAndMoveBudgetGiveTheSameBits) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   const Instance vp = testing::view_planning_stand_in({.seed = 3, .alpha = 3, .beta = 1.8});
   for (const Instance* instance : {&in, &vp}) {
     LocalSearchBackend ls;
@@ -378,7 +378,7 @@ TEST(LocalSearch, ImprovesGreedyOnOrLibraryAndNeverBeatsAProvenOptimum) {
   // scp41 (optimum 429, greedy 438) and the Steiner triple system of 27 points (optimum 18).
   for (const auto& [file, optimum] : std::vector<std::pair<std::string, double>>{
            {"benchmarks/orlib/scp41.txt", 429}, {"benchmarks/steiner/data.27", 18}}) {
-    const Instance in = read_instance(testing::shared_path(file));
+    const Instance in = read_instance(testing::data_path(file));
     LocalSearchBackend ls;
     const Solution s = solve_checked(ls, in, budget(100000));
     ASSERT_TRUE(has_solution(s.status)) << file;
@@ -410,7 +410,7 @@ TEST(LocalSearch, StartsFromTheInitialSolution) {
 }
 
 TEST(LocalSearch, StopsOnTheTimeLimitAndOnInterrupt) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   LocalSearchBackend ls;
   SolverOptions o;
   o.time_limit_seconds = 0.2;
@@ -438,7 +438,7 @@ TEST(LocalSearch, CommandLineSolve) {
 // --move-budget: the same seed gives the same JSON (timings aside), the budget and method are
 // recorded, and the flag is refused where it means nothing.
 TEST(LocalSearch, CommandLineMoveBudgetIsDeterministic) {
-  const std::string scp41 = testing::shared_path("benchmarks/orlib/scp41.txt");
+  const std::string scp41 = testing::data_path("benchmarks/orlib/scp41.txt");
   const auto run = [&](std::uint64_t seed) {
     const auto r = testing::run_osvp("solve '" + scp41 +
                                      "' --solver local-search --move-budget 4000 --json --seed " +

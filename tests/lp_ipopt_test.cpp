@@ -124,7 +124,7 @@ std::optional<CbcLp> cbc_lp(const Instance& in) {
 }
 
 TEST(LpIpopt, Scp41LpValueEqualsCbcs) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   const auto cbc = cbc_lp(in);
   ASSERT_TRUE(cbc.has_value());
   const LpRelaxationResult lp = solve_lp_relaxation(in, {});
@@ -204,7 +204,7 @@ TEST(LpIpopt, BackendSolutionsAreFeasibleAndClaimsHonest) {
 }
 
 TEST(LpIpopt, ProvesScp41OptimalBecauseItsLpIsIntegral) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scp41.txt"));
   LpIpoptBackend backend;
   const Solution s = solve_checked(backend, in, {});
   EXPECT_EQ(s.status, SolveStatus::kOptimal) << s.message << " bound " << s.lower_bound;
@@ -214,7 +214,7 @@ TEST(LpIpopt, ProvesScp41OptimalBecauseItsLpIsIntegral) {
 }
 
 TEST(LpIpopt, TimeLimitStillGivesAValidBound) {
-  const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scpd1.txt"));
+  const Instance in = read_instance(testing::data_path("benchmarks/orlib/scpd1.txt"));
   LpIpoptBackend backend;
   const Solution s = solve_checked(backend, in, {.time_limit_seconds = 0.02});
   EXPECT_LE(s.lower_bound, 60.0);  // the proven optimum of scpd1

@@ -372,11 +372,9 @@ TEST(OpenPath, ExactMethodsAgreeOnNonMetricCosts) {
 }
 
 TEST(OpenPath, SixtyReferenceViewsProvedOptimalAndDeterministic) {
-  // A subset of the authors' 144 views, the size the planner produces at alpha 6-7.
-  std::ifstream in(testing::shared_path("reference/hemisphere/144.txt"));
+  // A subset of the 144 candidate views, the size the planner produces at alpha 6-7.
   Points all;
-  double x, y, z;
-  while (in >> x >> y >> z) all.emplace_back(3 * x, 3 * y, 3 * z);
+  for (const auto& d : testing::tammes_directions(144)) all.push_back(3 * d);
   ASSERT_EQ(all.size(), 144u);
   Points points;
   for (std::size_t i = 0; i < all.size(); i += 2) points.push_back(all[i]);

@@ -133,7 +133,8 @@ TEST(Plan, RandomAndPatternBaselines) {
   PlanOptions pattern = small_plan();
   pattern.planner = PlannerKind::kPattern;
   pattern.count = 5;
-  pattern.pattern_file = testing::shared_path("reference/hemisphere/5.txt");
+  testing::TempDir dir;
+  pattern.pattern_file = testing::write_tammes_file(5, dir.path());
   const PlanResult p = run_plan(pattern);
   ASSERT_EQ(p.views.size(), 5u);
   for (const auto& v : p.views) EXPECT_NEAR(v.position.norm(), 3.0, 1e-5);

@@ -33,7 +33,7 @@ StudySpec spec_from(const std::string& json_text) {
 // an OR-Library set that the exact back end solves at once.
 std::string small_study_json(const std::string& extra = "") {
   return R"({"objects": ["builtin:cup", "builtin:default", ")" +
-         testing::shared_path("benchmarks/orlib/scp41.txt") +
+         testing::data_path("benchmarks/orlib/scp41.txt") +
          R"("], "alphas": "1-2", "solvers": ["exact", "greedy"], "views": 40, "grid": 30, "time_limit": 20)" +
          extra + "}";
 }
@@ -110,7 +110,7 @@ TEST(StudySpec, IntegerListsAndShards) {
 
 TEST(StudySpec, GridOrderPutsOursFirstAndMatchesBaselinesToTheirOursRun) {
   const StudySpec spec = spec_from(
-      R"({"objects": ["builtin:cup", ")" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+      R"({"objects": ["builtin:cup", ")" + testing::data_path("benchmarks/orlib/scp41.txt") +
       R"("], "alphas": [2, 1], "planners": "random,ours", "solvers": "exact,cbc",
       "beta_modes": "grid,none", "seeds": "1-2"})");
   const auto runs = expand_study_grid(spec, {true, false});
@@ -550,7 +550,7 @@ TEST(StudyCli, TinyGridInParallelInGridOrderWithCheckedResults) {
 TEST(StudyCli, ShardFilesMergeIntoTheUnshardedCsv) {
   TempDir dir;
   const std::string common =
-      "study --objects builtin:cup '" + testing::shared_path("benchmarks/orlib/scp41.txt") +
+      "study --objects builtin:cup '" + testing::data_path("benchmarks/orlib/scp41.txt") +
       "' --alphas 1-2 --solvers exact --planners ours,random --views 40 --grid 30";
   ASSERT_EQ(testing::run_osvp(common + " -o '" + dir.file("all.csv") + "'").exit_code, 0);
   std::string shards;

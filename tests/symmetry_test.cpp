@@ -105,7 +105,7 @@ TEST(Symmetry, EveryGeneratorIsAnAutomorphismAndTheOrbitsContainTheBuiltInGroup)
 
 TEST(Symmetry, KnownGroupsAndNonAutomorphisms) {
   // Steiner triple system on 9 points (the affine plane AG(2, 3)): the group is transitive.
-  const Instance stn9 = read_instance(testing::shared_path("benchmarks/steiner/data.9"));
+  const Instance stn9 = read_instance(testing::data_path("benchmarks/steiner/data.9"));
   const SymmetryGroup g = find_column_symmetries(stn9, {});
   for (std::int32_t j = 0; j < 9; ++j) EXPECT_EQ(g.orbit[static_cast<std::size_t>(j)], 0);
   // A colour that tells column 0 apart: its orbit is itself, the other 8 stay one orbit.
@@ -156,7 +156,7 @@ TEST(Symmetry, SteinerTripleCoveringOptimaAreProved) {
   BranchAndBoundBackend exact;
   for (const auto& [file, optimum] : std::vector<std::pair<std::string, double>>{
            {"data.27", 18}, {"data.45", 30}, {"data.81", 61}}) {
-    const Instance in = read_instance(testing::shared_path("benchmarks/steiner/" + file));
+    const Instance in = read_instance(testing::data_path("benchmarks/steiner/" + file));
     SolverOptions options;
     options.time_limit_seconds = 120;
     const Solution s = solve_checked(exact, in, options);

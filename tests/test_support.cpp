@@ -8,16 +8,29 @@
 #include <fstream>
 #include <sstream>
 
+#include "instances/base/number_format.hpp"
 #include "instances/base/random.hpp"
+#include "instances/visibility/instance_builder.hpp"
 
 namespace osvp::testing {
 namespace fs = std::filesystem;
 
-std::string shared_path(const std::string& relative) {
-  const char* env = std::getenv("OSVP_SHARED");
-  const std::string root = env != nullptr ? env : OSVP_SHARED_DIR;
-  const std::string path = root + "/" + relative;
-  if (!fs::exists(path)) ADD_FAILURE() << "shared file missing: " << path << " (set OSVP_SHARED)";
+std::string data_path(const std::string& relative) {
+  const std::string path = std::string(OSVP_SOURCE_DIR) + "/tests/data/" + relative;
+  if (!fs::exists(path)) throw std::runtime_error("test data missing: " + path);
+  return path;
+}
+
+std::vector<Eigen::Vector3d> tammes_directions(int n) {
+  return cached_tammes_directions(n, TammesOptions{});
+}
+
+std::string write_tammes_file(int n, const std::string& dir) {
+  std::string text;
+  for (const auto& d : tammes_directions(n))
+    text += format_double(d.x()) + " " + format_double(d.y()) + " " + format_double(d.z()) + "\n";
+  const std::string path = dir + "/tammes-" + std::to_string(n) + ".txt";
+  write_text(path, text);
   return path;
 }
 
@@ -124,7 +137,7 @@ Instance random_instance(std::uint64_t seed, const RandomInstanceSpec& spec) {
 }
 
 std::vector<KnownOptimum> known_optima() {
-  std::ifstream in(shared_path("benchmarks/known-optima.tsv"));
+  std::ifstream in(data_path("benchmarks/known-optima.tsv"));
   std::vector<KnownOptimum> out;
   std::string line;
   std::getline(in, line);  // header

@@ -1,4 +1,4 @@
-// Helpers shared by the tests: where the shared benchmarks are, running the osvp binary,
+// Helpers shared by the tests: where the test data are, running the osvp binary,
 // brute-force optima of small instances and seeded random instances.
 #pragma once
 
@@ -7,12 +7,19 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "instances/instance.hpp"
 
 namespace osvp::testing {
 
-// Path of a file under ../shared (or $OSVP_SHARED); the test fails if it does not exist.
-std::string shared_path(const std::string& relative);
+// Path of a file or folder under tests/data (in the repository). Throws std::runtime_error naming
+// the file if it does not exist, so a test that needs it fails at once instead of reading nothing.
+std::string data_path(const std::string& relative);
+// osvp's own hemisphere view set of n directions (the shipped Tammes set where there is one).
+std::vector<Eigen::Vector3d> tammes_directions(int n);
+// The same written to a file in the authors' format (one "x y z" per line) under `dir`.
+std::string write_tammes_file(int n, const std::string& dir);
 std::string source_path(const std::string& relative);
 std::string osvp_binary();
 

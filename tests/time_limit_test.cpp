@@ -52,7 +52,7 @@ double allowed(double limit) {
 
 const Instance& rail507() {
   static const Instance model =
-      formulate(read_instance(testing::shared_path("benchmarks/orlib/rail507.txt")), {}).model;
+      formulate(read_instance(testing::data_path("benchmarks/orlib/rail507.txt")), {}).model;
   return model;
 }
 constexpr double kRail507Optimum = 174;

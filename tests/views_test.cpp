@@ -1,13 +1,16 @@
 // View space (file reader, hemisphere Tammes solver) and the camera convention.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <numbers>
 
 #include "instances/base/error.hpp"
 #include "instances/views/camera.hpp"
 #include "instances/views/view_space.hpp"
+#include "instances/visibility/instance_builder.hpp"
 #include "tests/test_support.hpp"
 
 namespace osvp {
@@ -39,17 +42,47 @@ double area_bound_degrees(int n) {
   return lo * 180 / kPi;
 }
 
-TEST(ViewSpace, ReadsTheAuthorsViewSet) {
-  const auto d = read_view_directions(testing::shared_path("reference/hemisphere/144.txt"));
-  ASSERT_EQ(d.size(), 144u);
-  EXPECT_NEAR(min_angular_separation_degrees(d), 12.626, 0.001);
-  double min_z = 1;
-  for (const auto& v : d) {
-    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
-    min_z = std::min(min_z, v.z());
+TEST(ViewSpace, ReadsViewSetsInTheAuthorsFormat) {
+  // The authors' files hold one "x y z" per line with six decimals, so their vectors are of unit
+  // length only to about 1e-6; the reader accepts that and normalizes.
+  const auto exact = testing::tammes_directions(144);
+  std::string text = "# 144 views, six decimals\n";
+  char line[96];
+  for (const auto& v : exact) {
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f\n", v.x(), v.y(), v.z());
+    text += line;
   }
-  EXPECT_NEAR(min_z, 0.009, 0.001);
-  EXPECT_NEAR(d[0].x(), -0.205757, 1e-5);
+  testing::TempDir dir;
+  testing::write_text(dir.file("144.txt"), text);
+  const auto d = read_view_directions(dir.file("144.txt"));
+  ASSERT_EQ(d.size(), 144u);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    EXPECT_NEAR(d[k].norm(), 1.0, 1e-12);
+    EXPECT_LT((d[k] - exact[k]).norm(), 2e-6) << k;
+  }
+  EXPECT_NEAR(min_angular_separation_degrees(d), min_angular_separation_degrees(exact), 1e-3);
+}
+
+TEST(ViewSpace, ShippedTammesSetsAreBitIdenticalToAFreshSolve) {
+  // The shipped table is only a cache of solve_tammes: every set is re-solved here, so a change
+  // to the solver that is not followed by a regenerated table fails.
+  const std::vector<int> counts = shipped_tammes_counts();
+  for (const int n : {5, 20, 40, 60, 144})
+    EXPECT_NE(std::find(counts.begin(), counts.end(), n), counts.end()) << n;
+  for (const int n : counts) {
+    const ShippedTammesSet* shipped = shipped_tammes_set(n);
+    ASSERT_NE(shipped, nullptr) << n;
+    const TammesResult fresh = solve_tammes(n);
+    EXPECT_EQ(shipped->directions, fresh.directions) << n;
+    EXPECT_EQ(shipped->min_separation_degrees, fresh.min_separation_degrees) << n;
+    EXPECT_EQ(min_angular_separation_degrees(shipped->directions), fresh.min_separation_degrees);
+    EXPECT_EQ(cached_tammes_directions(n, TammesOptions{}), fresh.directions) << n;
+  }
+  EXPECT_EQ(shipped_tammes_set(7), nullptr);
+  // Other options are never answered from the table.
+  TammesOptions other;
+  other.starts = 1;
+  EXPECT_EQ(cached_tammes_directions(20, other), solve_tammes(20, other).directions);
 }
 
 TEST(ViewSpace, ReaderErrorsNameFileAndLine) {
@@ -116,7 +149,7 @@ TEST(Tammes, BeatsTheAuthorsSetFor144AndIsDeterministic) {
 
 TEST(Camera, LooksAtTheCentreWithTheProtocolsUpVectorRule) {
   const CameraIntrinsics camera;
-  for (const auto& d : read_view_directions(testing::shared_path("reference/hemisphere/144.txt"))) {
+  for (const auto& d : testing::tammes_directions(144)) {
     const CameraPose pose = look_at(3 * d);
     const Eigen::Matrix3d r = pose.rotation();
     EXPECT_TRUE((r.transpose() * r).isApprox(Eigen::Matrix3d::Identity(), 1e-12));

@@ -31,11 +31,11 @@ struct Scene {
   std::vector<CameraPose> poses;
 };
 
-Scene make_scene(const std::string& shape, int grid, const std::string& views_file) {
+Scene make_scene(const std::string& shape, int grid, const std::string& views) {
   Scene s;
   s.mesh = normalize_mesh(builtin_shape(shape));
   s.voxels = voxelize_surface(s.mesh.mesh, grid_resolution(grid));
-  s.views = make_view_space(testing::shared_path("reference/hemisphere/" + views_file), 3.0);
+  s.views = make_view_space(views, 3.0);
   s.poses = view_poses(s.views);
   return s;
 }
@@ -110,17 +110,17 @@ TEST(FastVisibility, EveryRayStopsWhereCastRayStops) {
 }
 
 TEST(FastVisibility, SameVisibleSetsAsTheReferenceOnTheBuiltinShapes) {
-  // Coarser grids and the authors' 40-view set keep the reference (castRay) quick; the default
+  // Coarser grids and a 40-view set keep the reference (castRay) quick; the default
   // shape runs at the paper's grid with its 144 views. The benchmark checks the public meshes.
   const struct {
     const char* shape;
     int grid;
     const char* views;
-  } cases[] = {{"sphere", 24, "40.txt"},
-               {"box", 30, "40.txt"},
-               {"cup", 30, "40.txt"},
-               {"torus", 30, "40.txt"},
-               {"default", 50, "144.txt"}};
+  } cases[] = {{"sphere", 24, "40"},
+               {"box", 30, "40"},
+               {"cup", 30, "40"},
+               {"torus", 30, "40"},
+               {"default", 50, "144"}};
   for (const auto& c : cases) {
     const Scene s = make_scene(c.shape, c.grid, c.views);
     VisibilityOptions options;
@@ -141,7 +141,7 @@ TEST(FastVisibility, SameVisibleSetsAsTheReferenceOnTheBuiltinShapes) {
 class SphereVisibility : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(make_scene("sphere", 50, "144.txt"));
+    scene_ = new Scene(make_scene("sphere", 50, "144"));
     visibility_ =
         new Visibility(compute_visibility_fast(scene_->voxels, scene_->poses, VisibilityOptions{}));
   }
@@ -230,7 +230,7 @@ TEST_F(SphereVisibility, ViewsSeeingEachPlaceAreTheViewsOfItsVisibleCap) {
 
 TEST(CupVisibility, TheInnerBottomIsSeenOnlyThroughTheOpening) {
   const CupShape cup;
-  const Scene s = make_scene("cup", 50, "144.txt");
+  const Scene s = make_scene("cup", 50, "144");
   const Visibility vis = compute_visibility_fast(s.voxels, s.poses, VisibilityOptions{});
   const double rim_z = (cup.height - s.mesh.centre.z()) / s.mesh.scale;
   const double bottom_z = (cup.bottom - s.mesh.centre.z()) / s.mesh.scale;
@@ -276,7 +276,7 @@ TEST(CupVisibility, TheInnerBottomIsSeenOnlyThroughTheOpening) {
 }
 
 TEST(VisibilityInstance, RowsAreVoxelsAndColumnsAreViews) {
-  const Scene s = make_scene("torus", 30, "40.txt");
+  const Scene s = make_scene("torus", 30, "40");
   const VisibilityOptions options;
   const Visibility vis = compute_visibility_fast(s.voxels, s.poses, options);
   VisibilitySource source;
@@ -319,7 +319,7 @@ int count_lines(const std::string& s) {
 
 TEST(InstanceCommand, WritesAnInstanceThatReadsBack) {
   testing::TempDir dir;
-  const std::string views = testing::shared_path("reference/hemisphere/40.txt");
+  const std::string views = testing::write_tammes_file(40, dir.path());
   const auto fast =
       testing::run_osvp("instance builtin:cup -o '" + dir.file("f.osvp") + "' --grid 30 --views '" +
                         views + "' --octomap '" + dir.file("cup.bt") + "'");

@@ -247,4 +247,45 @@ TammesResult solve_tammes(int n, const TammesOptions& options) {
   return best;
 }
 
+namespace {
+
+struct TammesTableEntry {
+  int n;
+  double min_separation_degrees;
+  std::vector<double> xyz;  // x y z of every direction, in hexadecimal floating point
+};
+
+const std::vector<ShippedTammesSet>& shipped_tammes_sets() {
+  static const std::vector<ShippedTammesSet> sets = [] {
+    const std::vector<TammesTableEntry> table = {
+#include "instances/views/tammes_table.inc"
+    };
+    std::vector<ShippedTammesSet> out;
+    for (const auto& e : table) {
+      ShippedTammesSet s;
+      s.n = e.n;
+      s.min_separation_degrees = e.min_separation_degrees;
+      for (std::size_t k = 0; k + 2 < e.xyz.size(); k += 3)
+        s.directions.emplace_back(e.xyz[k], e.xyz[k + 1], e.xyz[k + 2]);
+      out.push_back(std::move(s));
+    }
+    return out;
+  }();
+  return sets;
+}
+
+}  // namespace
+
+std::vector<int> shipped_tammes_counts() {
+  std::vector<int> counts;
+  for (const auto& s : shipped_tammes_sets()) counts.push_back(s.n);
+  return counts;
+}
+
+const ShippedTammesSet* shipped_tammes_set(int n) {
+  for (const auto& s : shipped_tammes_sets())
+    if (s.n == n) return &s;
+  return nullptr;
+}
+
 }  // namespace osvp

@@ -57,6 +57,21 @@ constexpr int kMaxTammesViews = 1000;
 // Throws InputError if n < 1 or n > kMaxTammesViews. n = 1 gives the zenith.
 TammesResult solve_tammes(int n, const TammesOptions& options = {});
 
+// osvp's own precomputed sets: solve_tammes(n) with the default TammesOptions, for the view counts
+// the defaults, the tests and the documentation use (tammes_table.inc), so that a fresh machine
+// does not spend seconds solving the 144-view set. Each is bit-identical to a fresh solve (a test
+// re-solves every one). Regenerate with `build/release/instances/osvp_tammes_table >
+// instances/views/tammes_table.inc` after any change to solve_tammes.
+struct ShippedTammesSet {
+  int n = 0;
+  double min_separation_degrees = 0;
+  std::vector<Eigen::Vector3d> directions;
+};
+// The counts of the shipped sets, ascending.
+std::vector<int> shipped_tammes_counts();
+// The shipped set of n directions, or nullptr if n is not one of shipped_tammes_counts().
+const ShippedTammesSet* shipped_tammes_set(int n);
+
 // The first start of solve_tammes: area-uniform in z, golden-angle azimuths starting at `phase`.
 std::vector<Eigen::Vector3d> hemisphere_spiral(int n, double phase = 0);
 

@@ -88,6 +88,12 @@ std::string view_cache_directory() {
 }  // namespace
 
 std::vector<Eigen::Vector3d> cached_tammes_directions(int n, const TammesOptions& tammes) {
+  const TammesOptions defaults;
+  if (tammes.rounds == defaults.rounds &&
+      tammes.evaluations_per_round == defaults.evaluations_per_round &&
+      tammes.starts == defaults.starts) {
+    if (const ShippedTammesSet* shipped = shipped_tammes_set(n)) return shipped->directions;
+  }
   // The solver is deterministic, so a cached result is bit-identical to a fresh one; the key
   // holds every option, and the directions are stored in round-trip precision.
   const std::string dir = view_cache_directory();
