@@ -53,7 +53,8 @@ std::int32_t exposed_within(const SurfaceVoxels& voxels, const std::vector<char>
 // acos(1/3) = 70.5 degrees of c's direction. The expected share is the share of exposed voxels
 // whose direction is that close to a view. Near the rim of a visible cap the rays graze and the
 // voxel shell's steps hide each other, hence the tolerance; the bracket uses the angles
-// 70.5 - 15 and 70.5 + 10 of the visibility test (tests/visibility_test.cpp).
+// 70.5 - 20 and 70.5 + 10 (the lowest of the 144 candidates see the bottom half at grazing
+// incidence over a wide band).
 struct SphereExpectation {
   double share = 0;
   std::int32_t surely = 0, possibly = 0;
@@ -64,7 +65,7 @@ SphereExpectation expected_on_sphere(const SurfaceVoxels& voxels,
   const double cap = std::acos(1.0 / 3), degree = kPi / 180;
   const auto total = static_cast<double>(std::count(exposed.begin(), exposed.end(), 1));
   return {exposed_within(voxels, exposed, positions, cap) / total,
-          exposed_within(voxels, exposed, positions, cap - 15 * degree),
+          exposed_within(voxels, exposed, positions, cap - 20 * degree),
           exposed_within(voxels, exposed, positions, cap + 10 * degree)};
 }
 
@@ -101,7 +102,7 @@ TEST(CoverageProxies, TheHemisphereViewsSeeTheSphereButItsBottomCap) {
   // would be visible (by area 97.1% of the sphere; by exposed voxels, whose density varies with
   // the normal, 95.9% for the 144 directions). The first-hit rule loses more in the grazing band
   // above that cap (incidence 55 to 70.5 degrees, where the shell's steps hide each other), so the
-  // measured share lies in the bracket and below the exact value; everything at least 15 degrees
+  // measured share lies in the bracket and below the exact value; everything at least 20 degrees
   // inside some view's cap, which includes the whole upper hemisphere, is seen.
   const TriangleMesh sphere = normalized("sphere");
   const auto positions = candidate_positions();
@@ -131,7 +132,12 @@ TEST(CoverageProxies, TheHemisphereViewsSeeTheSphereButItsBottomCap) {
   // The seen part is seen from wide baselines by these views.
   EXPECT_GT(p.share_seen_by_2, 0.85);
   EXPECT_GT(p.mean_widest_baseline_degrees, 60);
-  EXPECT_NEAR(p.min_nearest_view_distance, 2 * 3 * std::sin(12.63 / 2 * kPi / 180), 0.01);
+  // The nearest two candidates are the set's minimum angular separation apart, on radius 3.
+  std::vector<Eigen::Vector3d> directions;
+  for (const auto& c : positions) directions.push_back(c.normalized());
+  const double separation = min_angular_separation_degrees(directions);
+  EXPECT_GT(separation, 12.63);  // osvp's 144-view set is better spread than the authors' 12.63
+  EXPECT_NEAR(p.min_nearest_view_distance, 2 * 3 * std::sin(separation / 2 * kPi / 180), 1e-9);
 }
 
 TEST(CoverageProxies, OneViewSeesItsCapOnceAndHasNoSpread) {
