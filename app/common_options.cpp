@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <filesystem>
+
+#include "instances/base/error.hpp"
 
 namespace osvp {
 
@@ -18,6 +21,16 @@ CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
       },
       "UINT");
   return command.add_option("--seed", seed, description)->check(decimal)->capture_default_str();
+}
+
+void refuse_output_naming_input(const std::string& output, const std::vector<std::string>& inputs) {
+  if (output.empty()) return;
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (!input.empty() && std::filesystem::equivalent(output, input, ec) && !ec)
+      throw InputError(output, 0,
+                       "the output names the input " + input + "; choose another output");
+  }
 }
 
 }  // namespace osvp

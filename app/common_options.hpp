@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -11,9 +12,18 @@ class Option;
 
 namespace osvp {
 
+// Largest --threads: results do not depend on the thread count, and thousands of threads only
+// exhaust memory (each has a stack) before they could help.
+inline constexpr int kMaxThreads = 256;
+
 // --seed: a decimal integer 0 .. 2^64 - 1. Checked here because CLI11 reads unsigned options with
 // strtoull, which turns "-1" into 2^64 - 1 and "010" into 8 without a word.
 CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
                              const std::string& description);
+
+// Throws InputError if `output` names one of `inputs` (the same file, through any path or link),
+// before anything is read: an atomic write would otherwise replace the input by the output.
+// Inputs that do not exist (builtin:NAME, a missing file that the reader reports) are skipped.
+void refuse_output_naming_input(const std::string& output, const std::vector<std::string>& inputs);
 
 }  // namespace osvp

@@ -179,10 +179,16 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
                     .toRotationMatrix();
       }
       options.mesh_rotation = frame_rotation(args->up, args->front, options.initial_view) * extra;
+      // An explicit -o is claimed (checked and locked) before the work, so a directory osvp may
+      // not write, or one another plan is writing, fails at once; the default one depends on the
+      // object's name and is claimed after planning.
+      std::optional<OutputDirectory> out;
+      if (!args->out.empty()) out.emplace(args->out);
       const PlanResult plan = run_plan(options, &context.interrupted);
       throw_if_interrupted(context);
       const std::string dir = args->out.empty() ? default_out_dir(plan) : args->out;
-      write_plan_outputs(plan, dir);
+      if (!out) out.emplace(dir);
+      write_plan_outputs(plan, *out);
       if (args->json) {
         std::cout << plan_to_json(plan).dump(2) << "\n";
       } else {

@@ -19,6 +19,7 @@
 #include "analysis/study/study_spec.hpp"
 #include "analysis/study/tables.hpp"
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "app/exit_codes.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
@@ -221,6 +222,7 @@ void add_study_command(CLI::App& app, CommandContext& context) {
         return;
       }
       if (a->jobs < 1) throw InputError("--jobs must be at least 1");
+      refuse_output_naming_input(a->out, {a->study_file});
       const StudySpec spec = read_spec(*a);
       StudyRunOptions options;
       options.jobs = a->jobs;
@@ -273,6 +275,7 @@ void add_merge_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("-o,--out", a->out, "the merged CSV")->required();
   cmd->callback([a, &context] {
     context.run = [a, &context] {
+      refuse_output_naming_input(a->out, a->files);
       std::vector<CsvTable> tables;
       for (const auto& f : a->files) tables.push_back(read_csv_file(f));
       const MergedStudy merged = merge_study_csvs(tables);
@@ -304,6 +307,7 @@ void add_table_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("-o,--out", a->out, "write to this file instead of stdout");
   cmd->callback([a, &context] {
     context.run = [a, &context] {
+      refuse_output_naming_input(a->out, {a->csv});
       TableFormat format = TableFormat::kMarkdown;
       if (a->format == "latex")
         format = TableFormat::kLatex;

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <regex>
@@ -81,10 +82,12 @@ double relative(double a, double b) {
 }
 
 void lp_table(int repeats, const std::string& only) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("osvp-bench-lp-" + std::to_string(::getpid())))
-          .string();
-  std::filesystem::create_directories(dir);
+  // mkdtemp makes a new folder, so the remove_all at the end removes only what this run wrote.
+  std::string dir = (std::filesystem::temp_directory_path() / "osvp-bench-lp-XXXXXX").string();
+  if (::mkdtemp(dir.data()) == nullptr) {
+    std::fprintf(stderr, "lp_benchmark: cannot create a temporary folder\n");
+    std::exit(1);
+  }
   std::printf(
       "| instance | rows | cols | Ipopt LP | CBC LP | rel diff | certified bound | bound rel diff "
       "| Ipopt ms | Ipopt CPU ms | CBC LP CPU ms (reported) | cbc process ms | rounded | best "

@@ -1,6 +1,7 @@
 # Stage 1: from a mesh (or a benchmark file) to a set-covering instance.
 add_library(osvp_instances STATIC
   base/atomic_file.cpp
+  base/output_directory.cpp
   base/error.cpp
   base/sha256.cpp
   base/text_reader.cpp

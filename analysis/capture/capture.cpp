@@ -13,6 +13,7 @@
 #include "analysis/solution_file.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
+#include "instances/base/output_directory.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/mesh/normalization.hpp"
 #include "instances/visibility/instance_builder.hpp"
@@ -37,32 +38,6 @@ void make_parent_directories(const fs::path& file) {
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
   if (ec) throw InputError(file.string(), 0, "cannot create directory: " + ec.message());
-}
-
-// Writes into a hidden directory inside `dir`, then renames each file into place.
-void write_into_existing_directory(const std::string& dir,
-                                   const std::function<void(const std::string&)>& fill) {
-  const fs::path staging = fs::path(dir) / (".osvp-capture.tmp." + std::to_string(::getpid()));
-  std::error_code ec;
-  fs::remove_all(staging, ec);
-  if (!fs::create_directory(staging, ec) || ec)
-    throw InputError(dir, 0, "cannot write into the output directory: " + ec.message());
-  try {
-    fill(staging.string());
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::recursive_directory_iterator(staging))
-      if (entry.is_regular_file()) files.push_back(entry.path());
-    for (const fs::path& file : files) {
-      const fs::path target = fs::path(dir) / fs::relative(file, staging);
-      make_parent_directories(target);
-      fs::rename(file, target, ec);
-      if (ec) throw InputError(target.string(), 0, "cannot move into place: " + ec.message());
-    }
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
-  }
-  fs::remove_all(staging, ec);
 }
 
 void check_sizes(const CaptureOptions& o) {
@@ -110,6 +85,8 @@ CaptureReport capture_dataset(const CaptureOptions& options,
   if (!same_dir)
     transforms_copy = resize ? rescaled_transforms_text(plan_text, report.camera) : plan_text;
 
+  OutputDirectory out(report.out_dir);
+
   const auto load_start = std::chrono::steady_clock::now();
   const Eigen::Matrix3d rotation =
       plan.osvp ? plan.osvp->mesh_rotation : Eigen::Matrix3d::Identity();
@@ -134,10 +111,7 @@ CaptureReport capture_dataset(const CaptureOptions& options,
     if (transforms_copy)
       write_file_atomically((fs::path(dir) / kTransformsFileName).string(), *transforms_copy);
   };
-  if (out_exists)
-    write_into_existing_directory(report.out_dir, fill);
-  else
-    write_directory_atomically(report.out_dir, fill);
+  out.write(fill);
   return report;
 }
 

@@ -15,9 +15,9 @@
 // size override (width, height), the intrinsics change, so DIR must differ from the plan's
 // directory and receives a transforms.json with w, h, fl_x, fl_y, cx, cy and the camera angles
 // rescaled (rescale_intrinsics; all other keys kept).
-// No partial outputs: a new DIR is written as a whole (write_directory_atomically); into an
-// existing DIR the files are first written to a hidden staging directory inside it and renamed
-// into place only after the last image is rendered, so an error or Ctrl-C leaves DIR as it was.
+// No partial outputs and nothing destroyed: DIR is an OutputDirectory (output_directory.hpp): it
+// must be new, empty or an osvp output (the plan's own directory is one), its lock is taken
+// before the mesh is loaded, and the images replace only files osvp wrote there.
 #pragma once
 
 #include <functional>

@@ -277,6 +277,11 @@ std::string plan_picture_svg(const PlanResult& plan) {
 }
 
 void write_plan_outputs(const PlanResult& plan, const std::string& directory) {
+  OutputDirectory out(directory);
+  write_plan_outputs(plan, out);
+}
+
+void write_plan_outputs(const PlanResult& plan, OutputDirectory& directory) {
   const std::string plan_json = plan_to_json(plan).dump(2) + "\n";
   // transforms.json: nerfstudio / Instant-NGP convention, one frame per view in visiting order.
   TransformsJson t;
@@ -293,7 +298,7 @@ void write_plan_outputs(const PlanResult& plan, const std::string& directory) {
   const std::string transforms = transforms_to_json(t).dump(2) + "\n";
   const std::string svg = plan_picture_svg(plan);
   const std::string vply = views_ply(plan), pply = path_ply(plan);
-  write_directory_atomically(directory, [&](const std::string& dir) {
+  directory.write([&](const std::string& dir) {
     write_file_atomically(dir + "/plan.json", plan_json);
     write_file_atomically(dir + "/transforms.json", transforms);
     write_file_atomically(dir + "/views.ply", vply);

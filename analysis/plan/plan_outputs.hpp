@@ -15,6 +15,7 @@
 #include <string>
 
 #include "analysis/plan/planner.hpp"
+#include "instances/base/output_directory.hpp"
 
 namespace osvp {
 
@@ -23,7 +24,9 @@ std::string plan_picture_svg(const PlanResult& plan);
 std::string views_ply(const PlanResult& plan);
 std::string path_ply(const PlanResult& plan);
 
-// Writes every output into `directory` (replacing it atomically).
+// Writes every output into `directory` (an OutputDirectory: new, empty or osvp's; only osvp's
+// files are replaced). The second form writes into a directory claimed before planning.
 void write_plan_outputs(const PlanResult& plan, const std::string& directory);
+void write_plan_outputs(const PlanResult& plan, OutputDirectory& directory);
 
 }  // namespace osvp

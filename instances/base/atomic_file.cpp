@@ -1,10 +1,13 @@
 #include "instances/base/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -27,31 +30,103 @@ std::string temporary_sibling(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
+// `path` with symbolic links followed (the last component; the kernel follows the others). A
+// missing destination is returned as it is.
+std::string resolve_links(const std::string& path) {
+  constexpr int kMaxLinks = 40;  // as the kernel's ELOOP limit
+  fs::path p(path);
+  for (int hop = 0;; ++hop) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p.string();
+    if (hop == kMaxLinks)
+      throw InputError(path, 0, "cannot write: " + std::string(std::strerror(ELOOP)));
+    std::error_code ec;
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) throw InputError(path, 0, "cannot write: " + ec.message());
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw InputError("output path is empty");
-  if (fs::is_directory(path_)) throw InputError(path_, 0, "cannot write: is a directory");
-  temp_path_ = temporary_sibling(path_);
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr)
-    throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+  destination_ = resolve_links(path_);
+  struct stat st {};
+  if (::stat(destination_.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw InputError(path_, 0, "cannot write: is a directory");
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
+      file_ = ::open_memstream(&memory_, &memory_size_);
+      if (file_ == nullptr)
+        throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+      return;
+    }
+    if (!S_ISREG(st.st_mode))
+      throw InputError(path_, 0,
+                       "cannot write: not a regular file, character device or FIFO (refusing a "
+                       "block device or socket)");
+  }
+  temp_path_ = temporary_sibling(destination_);
+  const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd >= 0) file_ = ::fdopen(fd, "wb");
+  if (file_ == nullptr) {
+    const int saved_errno = errno;
+    if (fd >= 0) {
+      ::close(fd);
+      std::remove(temp_path_.c_str());
+    }
+    throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(saved_errno));
+  }
 }
 
 AtomicFile::~AtomicFile() {
   if (file_ != nullptr) std::fclose(file_);
-  if (!committed_) std::remove(temp_path_.c_str());
+  std::free(memory_);
+  if (!committed_ && !temp_path_.empty()) std::remove(temp_path_.c_str());
 }
 
 void AtomicFile::commit() {
+  if (temp_path_.empty()) {
+    commit_in_place();
+    return;
+  }
   const bool write_ok = std::fflush(file_) == 0 && !std::ferror(file_);
   const int saved_errno = errno;
   const bool close_ok = std::fclose(file_) == 0;
   file_ = nullptr;
   if (!write_ok || !close_ok)
     throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(saved_errno));
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
+  if (std::rename(temp_path_.c_str(), destination_.c_str()) != 0)
     throw InputError(path_, 0, std::string("cannot rename into place: ") + std::strerror(errno));
+  committed_ = true;
+}
+
+void AtomicFile::commit_in_place() {
+  const bool buffered = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!buffered) throw InputError(path_, 0, "cannot write: out of memory");
+  struct stat st {};
+  const bool fifo = ::stat(destination_.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
+  // O_NONBLOCK: opening a FIFO for writing fails with ENXIO instead of waiting for a reader.
+  const int fd = ::open(destination_.c_str(), O_WRONLY | O_CLOEXEC | (fifo ? O_NONBLOCK : 0));
+  if (fd < 0)
+    throw InputError(path_, 0,
+                     errno == ENXIO ? std::string("cannot write: the FIFO has no reader")
+                                    : std::string("cannot write: ") + std::strerror(errno));
+  if (fifo) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::size_t done = 0;
+  while (done < memory_size_) {
+    const ssize_t n = ::write(fd, memory_ + done, memory_size_ - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int saved_errno = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(saved_errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0 && errno != EINTR)
+    throw InputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
   committed_ = true;
 }
 
@@ -67,41 +142,6 @@ void write_file_atomically(const std::string& path,
   std::ostringstream buffer;
   write(buffer);
   write_file_atomically(path, buffer.str());
-}
-
-void write_directory_atomically(const std::string& path,
-                                const std::function<void(const std::string& dir)>& fill) {
-  const fs::path target(path);
-  if (fs::exists(target) && !fs::is_directory(target))
-    throw InputError(path, 0, "cannot write output directory: a file of that name exists");
-  std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  if (ec) throw InputError(path, 0, "cannot create parent directory: " + ec.message());
-  const std::string temp = temporary_sibling(path);
-  fs::remove_all(temp, ec);
-  if (!fs::create_directory(temp, ec) || ec)
-    throw InputError(path, 0, "cannot create output directory: " + (ec ? ec.message() : "exists"));
-  try {
-    fill(temp);
-  } catch (...) {
-    fs::remove_all(temp, ec);
-    throw;
-  }
-  // rename(2) cannot replace a non-empty directory: move the old one aside first.
-  const std::string old = temp + ".old";
-  const bool had_old = fs::exists(target);
-  if (had_old) fs::rename(target, old, ec);
-  if (ec) {
-    fs::remove_all(temp);
-    throw InputError(path, 0, "cannot replace existing output directory: " + ec.message());
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    if (had_old) fs::rename(old, target);
-    fs::remove_all(temp);
-    throw InputError(path, 0, "cannot move output directory into place: " + ec.message());
-  }
-  if (had_old) fs::remove_all(old, ec);
 }
 
 }  // namespace osvp

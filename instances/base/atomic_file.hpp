@@ -3,6 +3,17 @@
 // Every output is written to a temporary file beside its destination and renamed over it only
 // after the last byte is flushed, so a crash, an exception or Ctrl-C never leaves a half-written
 // file for the next stage (or the next night of experiments) to read.
+//
+// What the destination may be:
+// - missing or a regular file: replaced by rename(2) as above;
+// - a symbolic link (to a regular file or to a missing file): the link is kept and the file it
+//   names is written, as the shell's `>` does (the temporary file goes beside the link's target);
+//   a link loop is an InputError;
+// - a character device or a FIFO (`--out /dev/null`, `/dev/stdout`, `>(gzip > f)`): rename would
+//   replace the node itself by a regular file (as root, /dev/null), so the bytes are kept in
+//   memory and written into the node in place at commit(); a FIFO with no reader is an InputError
+//   instead of a hang, and a short write (`/dev/full`) is one too;
+// - a directory, a block device or a socket: refused with an InputError.
 #pragma once
 
 #include <cstdio>
@@ -27,9 +38,14 @@ class AtomicFile {
   void commit();
 
  private:
-  std::string path_;
-  std::string temp_path_;
+  void commit_in_place();
+
+  std::string path_;         // as given, for messages
+  std::string destination_;  // path_ with symbolic links resolved
+  std::string temp_path_;    // empty when writing in place
   std::FILE* file_ = nullptr;
+  char* memory_ = nullptr;  // the in-place buffer (open_memstream)
+  std::size_t memory_size_ = 0;
   bool committed_ = false;
 };
 
@@ -37,10 +53,5 @@ class AtomicFile {
 void write_file_atomically(const std::string& path, const std::string& content);
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
-
-// Replaces directory `path` by a fully written one: `fill` writes into a fresh temporary
-// directory that is renamed onto `path` only when `fill` returns.
-void write_directory_atomically(const std::string& path,
-                                const std::function<void(const std::string& dir)>& fill);
 
 }  // namespace osvp
