@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/formats/instance_io.hpp"
@@ -91,8 +92,13 @@ void add_instance_command(CLI::App& app, CommandContext& context) {
                   "also write the voxels as an OctoMap .bt file (octovis)");
   cmd->callback([args, &context] {
     context.run = [args, &context] {
+      refuse_output_naming_input(args->out, {args->build.mesh, args->build.views});
+      refuse_output_naming_input(args->octomap, {args->build.mesh, args->build.views, args->out});
       args->build.method = method_flag(args->method);
-      if (args->build.visibility.threads < 0) throw InputError("--threads must be >= 0");
+      if (args->build.visibility.threads < 0 || args->build.visibility.threads > kMaxThreads)
+        throw InputError("--threads must be in [0, " + std::to_string(kMaxThreads) + "], got " +
+                         std::to_string(args->build.visibility.threads));
+      args->build.visibility.interrupt = &context.interrupted;
       const BuiltInstance built = build_visibility_instance(args->build);
       throw_if_interrupted(context);
       if (!args->octomap.empty()) write_octomap_binary(built.voxels, args->octomap);

@@ -77,7 +77,7 @@ std::string sha256_hex(std::string_view data) {
 }
 
 std::string sha256_file_hex(const std::string& path) {
-  return sha256_hex(read_text_file(path));
+  return sha256_hex(read_file_bytes(path));
 }
 
 }  // namespace osvp

@@ -8,6 +8,10 @@
 #include <cstring>
 #include <memory>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "instances/base/error.hpp"
 
 namespace osvp {
@@ -42,15 +46,65 @@ bool parse_finite_double(std::string_view s, double& out) {
   return ec == std::errc() && ptr == end && !s.empty() && std::isfinite(out);
 }
 
-std::string read_text_file(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+namespace {
+
+std::string read_whole_file(const std::string& path, bool text_only) {
+  // One open and one pass of read(2): pipes, FIFOs and <(...) work like files. A signal (Ctrl-C,
+  // SIGTERM; installed without SA_RESTART) ends a wait for a FIFO's writer or for more bytes.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == EINTR) throw Interrupted();
+    if (errno == ENOENT) throw InputError(path, 0, "no such file");
+    throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  }
+  std::unique_ptr<int, void (*)(int*)> guard(new int(fd), [](int* p) {
+    ::close(*p);
+    delete p;
+  });
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) throw InputError(path, 0, "is a directory");
   std::string text;
+  if (S_ISREG(st.st_mode) && st.st_size > 0 &&
+      static_cast<std::uint64_t>(st.st_size) <= kMaxInputBytes)
+    text.reserve(static_cast<std::size_t>(st.st_size));
   char buffer[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-  if (std::ferror(f.get())) throw InputError(path, 0, "cannot read (is it a directory?)");
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) throw Interrupted();
+      throw InputError(path, 0, std::string("cannot read: ") + std::strerror(errno));
+    }
+    if (text.size() + static_cast<std::size_t>(n) > kMaxInputBytes)
+      throw InputError(
+          path, 0,
+          "more than " + std::to_string(kMaxInputBytes >> 20) +
+              " MiB of input (an endless stream such as /dev/zero?); not read further");
+    // Text formats never hold a NUL byte: /dev/zero or a binary file given as an instance ends
+    // here at once instead of after kMaxInputBytes.
+    if (text_only) {
+      const void* nul = std::memchr(buffer, '\0', static_cast<std::size_t>(n));
+      if (nul != nullptr)
+        throw InputError(
+            path, 0,
+            "not a text file (a NUL byte at offset " +
+                std::to_string(text.size() +
+                               static_cast<std::size_t>(static_cast<const char*>(nul) - buffer)) +
+                ")");
+    }
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
   return text;
+}
+
+}  // namespace
+
+std::string read_text_file(const std::string& path) {
+  return read_whole_file(path, true);
+}
+
+std::string read_file_bytes(const std::string& path) {
+  return read_whole_file(path, false);
 }
 
 TextReader::TextReader(const std::string& path) : name_(path), text_(read_text_file(path)) {}

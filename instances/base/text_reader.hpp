@@ -59,8 +59,17 @@ class TextReader {
   std::int64_t token_line_ = 1;  // line of the last token
 };
 
-// The whole content of a file; throws InputError naming it if it cannot be opened or read.
+// Largest input osvp reads (any file: instance, mesh, views, study, solution): far above any
+// benchmark instance or mesh osvp is meant for, and a bound on the memory an endless stream
+// (/dev/zero, `yes |`) can take before it is refused.
+inline constexpr std::uint64_t kMaxInputBytes = std::uint64_t{1} << 30;
+
+// The whole content of a file, read with one open (a pipe, FIFO or device works as a file does);
+// throws InputError naming it if it cannot be opened or read, is a directory or is larger than
+// kMaxInputBytes, and Interrupted if a signal ends the wait for a FIFO's writer or for data.
+// read_text_file also refuses a NUL byte (no text format has one), as soon as it is read.
 std::string read_text_file(const std::string& path);
+std::string read_file_bytes(const std::string& path);
 
 // Parses a complete token as an integer or a finite double; false if it is not one.
 bool parse_int64(std::string_view s, std::int64_t& out);

@@ -1,7 +1,6 @@
 #include "instances/formats/instance_io.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "instances/base/atomic_file.hpp"
@@ -33,14 +32,6 @@ bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }
 
-std::string first_bytes(const std::string& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string s(n, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(n));
-  s.resize(static_cast<std::size_t>(in.gcount()));
-  return s;
-}
-
 }  // namespace
 
 std::optional<InstanceFormat> instance_format_from_name(const std::string& name) {
@@ -61,8 +52,8 @@ std::vector<std::string> instance_format_names() {
   return names;
 }
 
-InstanceFormat detect_input_format(const std::string& path) {
-  std::string head = first_bytes(path, 64);
+InstanceFormat detect_input_format(const std::string& path, std::string_view content) {
+  std::string head(content.substr(0, 64));
   const std::size_t start = head.find_first_not_of(" \t\r\n");
   head = start == std::string::npos ? "" : head.substr(start);
   if (starts_with(head, kNativeMagic)) return InstanceFormat::kNative;
@@ -80,6 +71,10 @@ InstanceFormat detect_input_format(const std::string& path) {
   return InstanceFormat::kOrlibRows;
 }
 
+InstanceFormat detect_input_format(const std::string& path) {
+  return detect_input_format(path, read_text_file(path));
+}
+
 InstanceFormat detect_output_format(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".osvp") return InstanceFormat::kNative;
@@ -89,24 +84,28 @@ InstanceFormat detect_output_format(const std::string& path) {
   if (ext == ".mtx") return InstanceFormat::kMatrixMarket;
   throw InputError(path, 0,
                    "cannot tell the output format from the extension '" + ext +
-                       "' (use .osvp, .txt, .mps, .lp or .mtx, or --format)");
+                       "' (use .osvp, .txt, .mps, .lp or .mtx, or --to FORMAT)");
 }
 
 Instance read_instance(const std::string& path, std::optional<InstanceFormat> format) {
-  if (std::filesystem::is_directory(path))
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
     throw InputError(path, 0, "is a directory, not an instance file");
-  if (!std::filesystem::exists(path)) throw InputError(path, 0, "no such file");
-  const InstanceFormat f = format.value_or(detect_input_format(path));
+  // Read once and sniff the bytes, so a pipe or <(...) is read like a file.
+  std::string content = read_text_file(path);
+  const InstanceFormat f = format ? *format : detect_input_format(path, content);
   switch (f) {
     case InstanceFormat::kMatrixMarket:
-      return read_matrix_market(path);
+      if (content.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError(path, 0, "file is empty");
+      return read_matrix_market_text(path, content);
     case InstanceFormat::kMps:
     case InstanceFormat::kLp:
       throw InputError(path, 0, "osvp writes MPS and LP files but does not read them (use .osvp)");
     default:
       break;
   }
-  TextReader reader(path);
+  TextReader reader(path, std::move(content));
   if (reader.at_end()) throw InputError(path, 0, "file is empty");
   switch (f) {
     case InstanceFormat::kNative:
@@ -124,7 +123,8 @@ Instance read_instance(const std::string& path, std::optional<InstanceFormat> fo
 
 void write_instance(const Instance& instance, const std::string& path,
                     std::optional<InstanceFormat> format) {
-  const InstanceFormat f = format.value_or(detect_output_format(path));
+  // Not value_or: its argument is evaluated first, and the extension must not matter with --to.
+  const InstanceFormat f = format ? *format : detect_output_format(path);
   if (f == InstanceFormat::kMatrixMarket) {
     write_matrix_market(instance, path);
     return;

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "instances/instance.hpp"
@@ -18,6 +19,8 @@ std::vector<std::string> instance_format_names();
 
 // Input: the native magic line or "%%MatrixMarket" by content; otherwise by name: data.N or
 // stn* -> steiner, rail* -> rail, anything else -> OR-Library rows.
+// `content` is the file's bytes (its start is enough); the first form reads the file.
+InstanceFormat detect_input_format(const std::string& path, std::string_view content);
 InstanceFormat detect_input_format(const std::string& path);
 // Output by extension: .osvp, .txt (OR-Library rows), .mps, .lp, .mtx.
 InstanceFormat detect_output_format(const std::string& path);

@@ -93,9 +93,11 @@ Instance read_native_instance(TextReader& reader) {
         instance.provenance.emplace_back(std::move(key), std::move(value));
       }
     } else if (section == "costs") {
+      double total_cost = 0;
       for (ColumnIndex j : index_range<ColumnIndex>(n)) {
         const double c = reader.finite_double("column cost");
         if (c < 0) reader.fail("column " + std::to_string(j.value()) + " has a negative cost");
+        add_to_total_cost(reader, c, total_cost);
         instance.cost[j] = c;
       }
     } else if (section == "demands") {

@@ -40,9 +40,10 @@ Instance finish(TextReader& reader, Instance instance) {
   return instance;
 }
 
-double read_cost(TextReader& reader) {
+double read_cost(TextReader& reader, double& total) {
   const double c = reader.finite_double("column cost");
   if (c < 0) reader.fail("negative column cost");
+  add_to_total_cost(reader, c, total);
   return c;
 }
 
@@ -54,7 +55,8 @@ Instance read_orlib_rows(TextReader& reader) {
   Instance instance;
   instance.name = instance_name_from(reader);
   instance.cost.reserve(static_cast<std::size_t>(n));
-  for (std::int32_t j = 0; j < n; ++j) instance.cost.push_back(read_cost(reader));
+  double total_cost = 0;
+  for (std::int32_t j = 0; j < n; ++j) instance.cost.push_back(read_cost(reader, total_cost));
   std::vector<std::int64_t> row_start{0};
   row_start.reserve(static_cast<std::size_t>(m) + 1);
   std::vector<ColumnIndex> columns;
@@ -81,8 +83,9 @@ Instance read_orlib_rail(TextReader& reader) {
   instance.cost.reserve(static_cast<std::size_t>(n));
   std::vector<std::vector<ColumnIndex>> rows(static_cast<std::size_t>(m));
   std::vector<RowIndex> column_rows;
+  double total_cost = 0;
   for (std::int32_t j = 0; j < n; ++j) {
-    instance.cost.push_back(read_cost(reader));
+    instance.cost.push_back(read_cost(reader, total_cost));
     const std::int64_t line = reader.line();
     const std::int64_t k = reader.integer_in("column length", 0, m);
     column_rows.clear();

@@ -21,4 +21,12 @@ std::int64_t read_count(TextReader& reader, std::string_view what, std::size_t m
   return value;
 }
 
+void add_to_total_cost(TextReader& reader, double cost, double& total) {
+  total += cost;
+  if (!(total <= kMaxTotalCost))
+    reader.fail(
+        "the column costs sum to more than 2^53 = 9007199254740992 (from this cost on); "
+        "objectives would overflow or lose precision");
+}
+
 }  // namespace osvp

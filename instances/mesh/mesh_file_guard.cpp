@@ -124,6 +124,14 @@ class OffHeaderTokens {
   std::int64_t line_ = 0;
 };
 
+void check_polygon_size(const std::string& name, std::int64_t number, std::int64_t k) {
+  if (k > kMaxPolygonVertices)
+    throw InputError(name, number,
+                     "a face with " + std::to_string(k) + " vertices, more than the " +
+                         std::to_string(kMaxPolygonVertices) +
+                         " osvp triangulates (split the polygon into smaller faces)");
+}
+
 // A face line "k i_1 ... i_k [colour]": assimp replaces an index out of range by another vertex
 // without a word, so the indices are checked here.
 void check_off_face(const std::string& name, std::int64_t number, std::string_view line,
@@ -132,6 +140,7 @@ void check_off_face(const std::string& name, std::int64_t number, std::string_vi
   std::int64_t k = 0;
   if (!parse_int64(t[0], k) || k < 0 || static_cast<std::size_t>(k) + 1 > t.size())
     throw InputError(name, number, "OFF face: expected a vertex count and that many indices");
+  check_polygon_size(name, number, k);
   for (std::size_t j = 1; j <= static_cast<std::size_t>(k); ++j) {
     std::int64_t index = 0;
     if (!parse_int64(t[j], index) || index < 0 || index >= vertices)
@@ -256,13 +265,19 @@ std::string claim_text(const PlyElement& e) {
   return "header claims " + std::to_string(e.count) + " '" + e.name + "' elements";
 }
 
-// assimp reserves a list's claimed length: it must fit in the rest of the file ("0 " per item).
-void check_ascii_lists(const std::string& name, const PlyElement& e, std::int64_t line_number,
-                       std::string_view line, std::size_t bytes_left) {
+// One ASCII element line: assimp reserves a list's claimed length, so it must fit in the rest of
+// the file ("0 " per item), and the line must hold exactly the values its properties take. A
+// header that under-counts an element makes the next element's reader start on its surplus lines,
+// which then have the wrong number of values (assimp aborts on the faces that result).
+void check_ascii_element(const std::string& name, const PlyElement& e, std::int64_t line_number,
+                         std::string_view line, std::size_t bytes_left) {
   const std::vector<std::string_view> tokens = split(line);
   std::size_t k = 0;
   for (const PlyProperty& p : e.properties) {
-    if (k >= tokens.size()) return;
+    if (k >= tokens.size()) {
+      k = tokens.size() + 1;  // too few values
+      break;
+    }
     if (p.item_size == 0) {
       ++k;
       continue;
@@ -272,15 +287,20 @@ void check_ascii_lists(const std::string& name, const PlyElement& e, std::int64_
       throw InputError(name, line_number,
                        "PLY '" + e.name + "' list length '" + std::string(tokens[k].substr(0, 40)) +
                            "' is negative or longer than the rest of the file");
+    if (e.name == "face") check_polygon_size(name, line_number, n);
     k += 1 + static_cast<std::size_t>(n);
   }
+  if (k != tokens.size())
+    throw InputError(name, line_number,
+                     "PLY '" + e.name + "' element has " + std::to_string(tokens.size()) +
+                         " values, but its properties " +
+                         (k > tokens.size() ? "take more" : "take " + std::to_string(k)) +
+                         " (does the header under-count an element?)");
 }
 
 void check_ply_ascii(const std::string& name, const PlyHeader& h, std::string_view content) {
   LineCursor lines(content, h.body, h.body_line);
   for (const PlyElement& e : h.elements) {
-    const bool has_lists = std::any_of(e.properties.begin(), e.properties.end(),
-                                       [](const PlyProperty& p) { return p.item_size > 0; });
     std::int64_t found = 0;
     while (found < e.count && !lines.at_end()) {
       const std::int64_t number = lines.line();
@@ -288,12 +308,19 @@ void check_ply_ascii(const std::string& name, const PlyHeader& h, std::string_vi
       const std::string_view line = lines.next();
       if (!is_data_line(line)) continue;
       ++found;
-      if (has_lists) check_ascii_lists(name, e, number, line, content.size() - start);
+      check_ascii_element(name, e, number, line, content.size() - start);
     }
     if (found < e.count)
       throw InputError(name, e.line,
                        claim_text(e) + ", but only " + std::to_string(found) +
                            " data lines are left for them (truncated file?)");
+  }
+  while (!lines.at_end()) {
+    const std::int64_t number = lines.line();
+    if (is_data_line(lines.next()))
+      throw InputError(name, number,
+                       "data after the last element the header counts (does the header "
+                       "under-count an element?)");
   }
 }
 
@@ -338,6 +365,7 @@ void check_ply_binary(const std::string& name, const PlyHeader& h, std::string_v
               "PLY '" + e.name + "' element " + std::to_string(k) + " has a negative list length");
         pos += static_cast<std::size_t>(p.size);
         if (n > (size - pos) / static_cast<std::size_t>(p.item_size)) truncated(k);
+        if (e.name == "face") check_polygon_size(name, e.line, static_cast<std::int64_t>(n));
         pos += static_cast<std::size_t>(n) * static_cast<std::size_t>(p.item_size);
       }
     }
@@ -356,7 +384,26 @@ void check_ply(const std::string& name, std::string_view content) {
   }
 }
 
+// OBJ: "f v1 v2 ..." lines (a trailing backslash continues a line; such faces are counted per
+// physical line, which only under-counts).
+void check_obj_faces(const std::string& name, std::string_view content) {
+  LineCursor lines(content);
+  while (!lines.at_end()) {
+    const std::int64_t number = lines.line();
+    const std::string_view line = lines.next();
+    if (line.size() < 2 || line[0] != 'f' || !is_space(line[1])) continue;
+    check_polygon_size(name, number, static_cast<std::int64_t>(split(line).size()) - 1);
+  }
+}
+
 }  // namespace
+
+void check_polygon_sizes(const std::string& name, std::string_view content) {
+  const std::string ext = lower_extension(name);
+  if (ext == ".obj" ||
+      (ext.empty() && counted_mesh_format(name, content) == CountedMeshFormat::kNone))
+    check_obj_faces(name, content);
+}
 
 CountedMeshFormat counted_mesh_format(const std::string& name, std::string_view head) {
   const std::string ext = lower_extension(name);

@@ -15,6 +15,7 @@
 // the data are numbers, indices in range and coordinates finite is checked after loading.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -27,7 +28,16 @@ enum class CountedMeshFormat { kNone, kOff, kPly };
 CountedMeshFormat counted_mesh_format(const std::string& name, std::string_view head);
 
 // Throws InputError naming `name` if an OFF or PLY header claims more than `content` (the whole
-// file) holds; does nothing for other formats.
+// file) holds, or a face has more than kMaxPolygonVertices vertices; does nothing for other
+// formats.
 void check_mesh_counts(const std::string& name, std::string_view content);
+
+// Largest face: assimp triangulates a polygon by ear cutting, quadratic in its size (one face of
+// 100000 vertices took minutes), while meshes osvp plans from have triangles and small polygons.
+inline constexpr std::int64_t kMaxPolygonVertices = 1000;
+
+// The same limit for formats without counts: OBJ faces (by the .obj extension, or a name without
+// extension whose bytes are neither OFF nor PLY). Throws InputError naming the line.
+void check_polygon_sizes(const std::string& name, std::string_view content);
 
 }  // namespace osvp

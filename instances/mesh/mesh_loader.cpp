@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "instances/base/error.hpp"
+#include "instances/base/sha256.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/mesh/mesh_file_guard.hpp"
 
@@ -61,22 +62,39 @@ void append_mesh(const aiMesh& in, bool keep_colors, TriangleMesh& out, const st
   }
 }
 
-// The first bytes of a file (enough to recognize an OFF or PLY header).
-std::string file_head(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) return "";
-  std::string head(64, '\0');
-  head.resize(std::fread(head.data(), 1, head.size(), f.get()));
-  return head;
+// assimp's format hint for bytes read from a stream: the name's extension, else the format the
+// bytes start with ("" lets assimp try every importer).
+std::string format_hint(const std::string& path, const std::string& content) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (ext.size() > 1) return ext.substr(1);
+  const std::string_view head(content.data(), std::min<std::size_t>(content.size(), 80));
+  if (head.substr(0, 3) == "ply") return "ply";
+  if (head.substr(0, 4) == "glTF") return "glb";
+  if (head.find("OFF") != std::string_view::npos) return "off";
+  if (head.substr(0, 6) == "solid ") return "stl";
+  return "";
 }
 
 }  // namespace
 
-TriangleMesh load_mesh(const std::string& path) {
+TriangleMesh load_mesh(const std::string& path, std::string* sha256) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, 0, "no such file");
-  if (counted_mesh_format(path, file_head(path)) != CountedMeshFormat::kNone)
-    check_mesh_counts(path, read_text_file(path));
+  const fs::file_status status = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(path, 0, "cannot open: " + ec.message());
+  if (!fs::exists(status)) throw InputError(path, 0, "no such file");
+  if (fs::is_directory(status)) throw InputError(path, 0, "is a directory, not a mesh file");
+  // The bytes are read once: checked by the guard, and given to assimp from memory unless the
+  // file is a regular one (a .gltf names its buffers by path, so assimp must open those itself).
+  const std::string content = read_file_bytes(path);
+  if (sha256 != nullptr) *sha256 = sha256_hex(content);
+  if (counted_mesh_format(path, content) != CountedMeshFormat::kNone)
+    check_mesh_counts(path, content);
+  else
+    check_polygon_sizes(path, content);
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(path, 0, "file is empty");
   Assimp::Importer importer;
   // Only positions and colours are used; dropping the rest keeps big files cheap.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
@@ -84,8 +102,12 @@ TriangleMesh load_mesh(const std::string& path) {
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS |
                                   aiComponent_ANIMATIONS | aiComponent_TEXTURES |
                                   aiComponent_LIGHTS | aiComponent_CAMERAS);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  const unsigned flags =
+      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices;
+  const aiScene* scene = fs::is_regular_file(status)
+                             ? importer.ReadFile(path, flags)
+                             : importer.ReadFileFromMemory(content.data(), content.size(), flags,
+                                                           format_hint(path, content).c_str());
   if (scene == nullptr)
     throw InputError(path, 0, "cannot read mesh: " + one_line(importer.GetErrorString()));
   const bool keep_colors = all_meshes_have_colors(*scene);

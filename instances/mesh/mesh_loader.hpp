@@ -18,6 +18,8 @@ namespace osvp {
 // elements in its header than it holds (OFF, PLY: mesh_file_guard.hpp, checked before assimp
 // allocates them), has a face index out of range, no triangle of positive area, or a NaN or
 // infinite coordinate.
-TriangleMesh load_mesh(const std::string& path);
+// The file is read once (a pipe or FIFO works); `sha256`, if given, receives the hex digest of
+// the bytes read.
+TriangleMesh load_mesh(const std::string& path, std::string* sha256 = nullptr);
 
 }  // namespace osvp

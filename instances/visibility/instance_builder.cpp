@@ -55,16 +55,12 @@ void check_parameters(const InstanceBuildOptions& o) {
     throw InputError("the maximum ray range must be positive and finite");
 }
 
-std::string mesh_digest(const std::string& spec) {
-  if (is_builtin(spec)) return "";
-  return "sha256:" + sha256_file_hex(spec);
-}
-
 }  // namespace
 
-TriangleMesh load_mesh_source(const std::string& spec) {
+TriangleMesh load_mesh_source(const std::string& spec, std::string* sha256) {
+  if (sha256 != nullptr) sha256->clear();
   if (is_builtin(spec)) return builtin_shape(spec.substr(kBuiltinPrefix.size()));
-  return load_mesh(spec);
+  return load_mesh(spec, sha256);
 }
 
 std::string instance_name_for(const std::string& mesh_spec) {
@@ -150,21 +146,32 @@ BuiltInstance build_visibility_instance(const InstanceBuildOptions& options) {
   check_parameters(options);
   BuiltInstance out;
   StageClock clock(out.times);
-  TriangleMesh raw = options.mesh_data ? *options.mesh_data : load_mesh_source(options.mesh);
+  std::string sha256;  // of the bytes loaded: the file is read once, so a pipe works
+  TriangleMesh raw =
+      options.mesh_data ? *options.mesh_data : load_mesh_source(options.mesh, &sha256);
   for (auto& v : raw.vertices) v = options.mesh_rotation * v;
-  const std::string digest = options.mesh_data ? "" : mesh_digest(options.mesh);
+  const std::string digest = sha256.empty() ? "" : "sha256:" + sha256;
   clock.done("load mesh");
+  throw_if_interrupted(options.visibility);
   out.mesh = normalize_mesh(raw);
   clock.done("normalize");
   out.voxels = voxelize_surface(out.mesh.mesh, grid_resolution(options.grid));
   clock.done("voxelize");
+  throw_if_interrupted(options.visibility);
   out.views = make_view_space(options.views, options.view_radius, options.tammes);
   const std::vector<CameraPose> poses = view_poses(out.views);
   clock.done("view space");
+  throw_if_interrupted(options.visibility);
+  // Every voxel centre lies within view_radius + sqrt(3) of every camera (the grid is [-1, 1]^3),
+  // so a longer ray sees nothing more; clamping keeps float ray ends finite for any range
+  // (1e30 squared overflowed and saw nothing).
+  VisibilityOptions visibility_options = options.visibility;
+  visibility_options.max_range =
+      std::min(visibility_options.max_range, options.view_radius + 2.0 * std::sqrt(3.0));
   const Visibility visibility =
       options.method == VisibilityMethod::kFast
-          ? compute_visibility_fast(out.voxels, poses, options.visibility)
-          : compute_visibility_reference(out.voxels, poses, options.visibility);
+          ? compute_visibility_fast(out.voxels, poses, visibility_options)
+          : compute_visibility_reference(out.voxels, poses, visibility_options);
   clock.done("visibility (" + visibility_method_name(options.method) + ")");
   VisibilitySource source;
   source.mesh = options.mesh;

@@ -49,7 +49,8 @@ struct BuiltInstance {
 };
 
 // "builtin:NAME" or a mesh file (load_mesh).
-TriangleMesh load_mesh_source(const std::string& spec);
+// `sha256` (if given) receives the file's digest, empty for a built-in shape.
+TriangleMesh load_mesh_source(const std::string& spec, std::string* sha256 = nullptr);
 // A decimal count N solves the Tammes problem for N views; anything else is read as a file (write
 // ./144 for a file named 144). Throws InputError for a bad count or file.
 // solve_tammes(n), kept in a per-user cache (bit-identical to a fresh solve, ~1 s saved per run).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <system_error>
 #include <thread>
 
 namespace osvp {
@@ -325,7 +326,16 @@ Visibility compute_visibility_fast(const SurfaceVoxels& voxels,
   const auto threads = static_cast<std::size_t>(std::min<std::size_t>(
       options.threads > 0 ? static_cast<std::size_t>(options.threads) : hardware, views.size()));
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  try {
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (const std::system_error& e) {
+    // Out of threads or memory (a low ulimit): stop the started ones and say so, rather than let
+    // the joinable threads' destructors abort the process.
+    next = views.size();
+    for (auto& t : pool) t.join();
+    throw InputError("cannot start " + std::to_string(threads) + " visibility threads (" +
+                     e.what() + "); use fewer --threads");
+  }
   work();
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
