@@ -223,6 +223,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
       if (args->move_budget != -1 && args->solver != "local-search")
         throw InputError("--move-budget applies to --solver local-search only, not '" +
                          args->solver + "'");
+      refuse_output_naming_input(args->out, {args->instance});
       if (args->beta_search != "none") {
         run_beta_search(*args, context);
         return;
@@ -271,6 +272,7 @@ void add_export_command(CLI::App& app, CommandContext& context) {
   add_formulation_flags(*cmd, args->formulation);
   cmd->callback([args, &context] {
     context.run = [args, &context] {
+      refuse_output_naming_input(args->out, {args->in});
       const FormulationOptions formulation = formulation_options(args->formulation);
       const auto to = format_flag(args->to, "--to");
       const Instance raw = read_instance(args->in, format_flag(args->from, "--from"));
@@ -312,6 +314,7 @@ void add_convert_command(CLI::App& app, CommandContext& context) {
   add_output_format_options(*cmd, args->out, args->from, args->to);
   cmd->callback([args, &context] {
     context.run = [args, &context] {
+      refuse_output_naming_input(args->out, {args->in});
       const Instance instance = read_instance(args->in, format_flag(args->from, "--from"));
       throw_if_interrupted(context);
       write_instance(instance, args->out, format_flag(args->to, "--to"));
@@ -322,9 +325,38 @@ void add_convert_command(CLI::App& app, CommandContext& context) {
   });
 }
 
+// An "infeasible" claim lists nothing the checker can test, so osvp proves it itself: presolve's
+// proof or the exact back end's. A solution found on the way refutes the claim; neither within
+// the time limit leaves it unverified, which is not "ok".
+Verdict verify_infeasible_claim(const Instance& instance, double time_limit,
+                                CommandContext& context) {
+  auto exact = make_backend("exact");
+  SolverOptions options;
+  options.time_limit_seconds = time_limit;
+  options.interrupt = &context.interrupted;
+  options.stop_at_first_solution = true;
+  const Solution s = solve_with_presolve_checked(*exact, instance, options, true).solution;
+  throw_if_interrupted(context);
+  Verdict v;
+  if (s.status == SolveStatus::kInfeasible) return v;
+  v.ok = false;
+  if (has_solution(s.status)) {
+    v.problem = "claims 'infeasible', but the instance has a feasible selection of " +
+                std::to_string(s.columns.size()) + " columns (cost " + fmt_number(s.objective) +
+                ", found by the exact back end)";
+  } else {
+    v.problem =
+        "the claim 'infeasible' is unverifiable: the exact back end neither proved it nor "
+        "found a solution within " +
+        fmt_number(time_limit) + " s (raise --time-limit)";
+  }
+  return v;
+}
+
 void add_verify_command(CLI::App& app, CommandContext& context) {
   struct Args {
     std::string instance, solution, format = "auto";
+    double time_limit = 60;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -333,17 +365,24 @@ void add_verify_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("solution", args->solution, "solution JSON written by osvp solve --out")
       ->required();
   cmd->add_option("--format", args->format, "instance format")->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit,
+                  "seconds to prove an 'infeasible' claim with the exact back end")
+      ->capture_default_str();
   cmd->callback([args, &context] {
     context.run = [args, &context] {
+      if (!(args->time_limit > 0)) throw InputError("--time-limit must be positive");
       const Instance instance =
           read_instance(args->instance, format_flag(args->format, "--format"));
       const Solution solution = read_solution_file(args->solution);
-      const Verdict verdict = check_solution(instance, solution);
+      Verdict verdict = check_solution(instance, solution);
+      if (verdict.ok && solution.status == SolveStatus::kInfeasible)
+        verdict = verify_infeasible_claim(instance, args->time_limit, context);
       if (verdict.ok) {
         std::cout << "ok: " << status_name(solution.status);
         if (has_solution(solution.status))
           std::cout << ", objective " << fmt_number(solution.objective) << ", "
                     << solution.columns.size() << " columns";
+        if (solution.status == SolveStatus::kInfeasible) std::cout << " (proved by osvp)";
         std::cout << "\n";
         context.exit_code = exit_code::kSuccess;
       } else {

@@ -1,6 +1,9 @@
 // osvp: one-shot view planning from a prior mesh, and a testbed for set-covering solvers.
+#include <signal.h>
+
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -33,8 +36,16 @@ int main(int argc, char** argv) {
   using namespace osvp;
   CommandContext context;
   g_context = &context;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  // Without SA_RESTART, so a blocking open or read (a FIFO with no writer) returns EINTR and the
+  // reader ends with Interrupted instead of waiting on. SIGPIPE is ignored so that a closed pipe
+  // on stdout or an output FIFO is a write error reported in one line, not a silent death.
+  struct sigaction action {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
 
   CLI::App app("osvp: one-shot view planning from a prior mesh, and a set-covering solver testbed");
   app.set_version_flag("--version", "osvp " + osvp_version() + " (" + osvp_git_commit() + ")");
@@ -64,7 +75,15 @@ int main(int argc, char** argv) {
   }
   try {
     if (context.run) context.run();
-    if (context.interrupted.load()) throw Interrupted();
+    // stdout is a result too (--json): a failed write (`> /dev/full`, a closed pipe) is an error.
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout))
+      throw InputError("standard output", 0, std::string("cannot write: ") + std::strerror(errno));
+    if (context.interrupted.load()) {
+      // The outputs were committed before the signal was seen: say so rather than "no output".
+      std::cerr << "osvp: interrupted after the outputs were complete\n";
+      return exit_code::kInterrupted;
+    }
   } catch (const Interrupted&) {
     std::cerr << "osvp: interrupted; no output written\n";
     return exit_code::kInterrupted;

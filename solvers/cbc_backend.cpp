@@ -100,8 +100,17 @@ Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
                {"time_limit", std::to_string(options.time_limit_seconds)}};
   const double* x = Cbc_bestSolution(cbc);
   const bool proven_optimal = Cbc_isProvenOptimal(cbc) != 0;
-  const bool proven_infeasible = Cbc_isProvenInfeasible(cbc) != 0;
-  if (x != nullptr && !proven_infeasible) {
+  // CBC's "infeasible" is a proof only when the search ran to its end: a limit (seconds, nodes,
+  // solutions) or numerical trouble can end the root LP early with an infeasible-looking status
+  // (seen on presolved rail507 at a 1 s limit). The elapsed-time test covers a time limit that
+  // Clp hit inside the root LP without CBC's flag being set.
+  const bool stopped_on_limit = Cbc_status(cbc) != 0 || Cbc_isSecondsLimitReached(cbc) != 0 ||
+                                Cbc_isNodeLimitReached(cbc) != 0 ||
+                                Cbc_isSolutionLimitReached(cbc) != 0 || Cbc_isAbandoned(cbc) != 0 ||
+                                (std::isfinite(options.time_limit_seconds) &&
+                                 clock.elapsed() >= 0.9 * options.time_limit_seconds);
+  const bool proven_infeasible = Cbc_isProvenInfeasible(cbc) != 0 && !stopped_on_limit;
+  if (x != nullptr && Cbc_isProvenInfeasible(cbc) == 0) {
     s.objective = 0;
     for (int j = 0; j < in.num_columns(); ++j) {
       if (x[j] > 0.5) {
@@ -120,8 +129,10 @@ Solution solve_with_cbc(const Instance& in, const SolverOptions& options) {
     s.message = "CBC proved infeasibility";
   } else {
     s.status = SolveStatus::kUnknown;
-    s.message = Cbc_isSecondsLimitReached(cbc) ? "time limit reached without a solution"
-                                               : "no solution found";
+    s.message = Cbc_isProvenInfeasible(cbc) != 0
+                    ? "CBC reported infeasibility but stopped on a limit (not a proof)"
+                : Cbc_isSecondsLimitReached(cbc) != 0 ? "time limit reached without a solution"
+                                                      : "no solution found";
     const double bound = Cbc_getBestPossibleObjValue(cbc);
     if (std::isfinite(bound)) s.lower_bound = std::max(0.0, bound);
   }

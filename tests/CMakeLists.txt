@@ -30,6 +30,7 @@ add_executable(osvp_tests
   study_test.cpp
   bad_input_catalogue_test.cpp
   time_limit_test.cpp
+  cbc_limits_test.cpp
 )
 target_link_libraries(osvp_tests PRIVATE osvp_analysis GTest::gtest GTest::gtest_main)
 target_compile_definitions(osvp_tests PRIVATE
