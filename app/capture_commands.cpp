@@ -5,6 +5,7 @@
 
 #include "analysis/capture/capture.hpp"
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 
@@ -66,10 +67,18 @@ void add_capture_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--threads", args->capture.render.threads, "render threads (0 = all cores)")
       ->capture_default_str();
-  cmd->callback([args, &context] {
-    context.run = [args, &context] {
+  cmd->callback([args, cmd, &context] {
+    context.run = [args, cmd, &context] {
+      // The library reads 0 as "the plan's size", so a given 0 must be refused here.
+      for (const auto& [flag, value] : {std::pair<const char*, int>{"--width", args->capture.width},
+                                        {"--height", args->capture.height}})
+        if (cmd->count(flag) > 0 && value <= 0)
+          throw InputError(std::string(flag) + " must be a positive number of pixels, got " +
+                           std::to_string(value));
       args->capture.render.lighting = lighting_flag(args->light);
-      if (args->capture.render.threads < 0) throw InputError("--threads must be >= 0");
+      if (args->capture.render.threads < 0 || args->capture.render.threads > kMaxThreads)
+        throw InputError("--threads must be in [0, " + std::to_string(kMaxThreads) + "], got " +
+                         std::to_string(args->capture.render.threads));
       if (!(args->capture.render.ambient >= 0 && args->capture.render.ambient <= 1))
         throw InputError("--ambient must be in [0, 1]");
       const CaptureReport report =

@@ -57,6 +57,12 @@ void check_options(const PlanOptions& o) {
                      format_double(o.view_radius));
   if (o.planner != PlannerKind::kOptimized && o.count < 1)
     throw InputError("--count must be at least 1 for a baseline planner");
+  if (o.planner == PlannerKind::kPattern && o.pattern_file.empty() && o.count > kMaxTammesViews)
+    throw InputError("--count " + std::to_string(o.count) +
+                     " is more views than a generated "
+                     "pattern can have (at most " +
+                     std::to_string(kMaxTammesViews) +
+                     "); give a pattern file with --pattern FILE");
 }
 
 std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, std::int32_t count,
