@@ -355,11 +355,13 @@ TEST(CaptureCommand, RendersEveryFrameIntoACompleteDataset) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("3 x 640x480"), std::string::npos) << r.out;
   EXPECT_EQ(files_under(dir.file("data")),
-            (std::set<std::string>{"images/", "images/view_000.png", "images/view_001.png",
-                                   "images/view_002.png", "transforms.json"}));
+            (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
+                                   "images/view_001.png", "images/view_002.png",
+                                   "transforms.json"}));
   EXPECT_EQ(testing::read_text(dir.file("data/transforms.json")), kHandWrittenPlan);
-  // plan/, plan/transforms.json, data/, data/images/, 3 images, data/transforms.json: no leftovers.
-  EXPECT_EQ(files_under(dir.path()).size(), 8u);
+  // plan/, plan/transforms.json, data/, its marker, data/images/, 3 images, data/transforms.json:
+  // no leftovers.
+  EXPECT_EQ(files_under(dir.path()).size(), 9u);
   for (int k = 0; k < 3; ++k) {
     const RgbaImage image = read_png(dir.file("data/images/view_00" + std::to_string(k) + ".png"));
     EXPECT_EQ(image.width, 640);
@@ -370,12 +372,18 @@ TEST(CaptureCommand, RendersEveryFrameIntoACompleteDataset) {
     EXPECT_NEAR(opaque_pixels(image) / (M_PI * 610.4045 * 608.8845 / 8), 1.0, 0.01);
   }
 
-  // Default output: the plan's directory, which keeps its transforms.json untouched.
+  // Default output: the plan's directory, which keeps its transforms.json untouched. It must be
+  // an osvp output (as `osvp plan` leaves it): a hand-made folder is not osvp's to write into.
+  const auto refused = run_osvp("capture builtin:sphere '" + dir.file("plan") + "'");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("not an osvp output"), std::string::npos) << refused.err;
+  testing::write_text(dir.file("plan/.osvp-output"), "osvp-output 1\ntransforms.json\n");
   const auto d = run_osvp("capture builtin:sphere '" + dir.file("plan") + "'");
   ASSERT_EQ(d.exit_code, 0) << d.err;
   EXPECT_EQ(files_under(dir.file("plan")),
-            (std::set<std::string>{"images/", "images/view_000.png", "images/view_001.png",
-                                   "images/view_002.png", "transforms.json"}));
+            (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
+                                   "images/view_001.png", "images/view_002.png",
+                                   "transforms.json"}));
   EXPECT_EQ(testing::read_text(plan), kHandWrittenPlan);
   EXPECT_TRUE(read_png(dir.file("plan/images/view_001.png")) ==
               read_png(dir.file("data/images/view_001.png")));
