@@ -4,12 +4,20 @@
 // exit code (docs/cli.md), and no output: neither the destination nor any temporary file beside
 // it (".NAME.tmp.PID...") may exist afterwards.
 //
+// Every file, link and FIFO the fixture made must be intact afterwards (same type, same bytes,
+// same link target): no case may remove or overwrite an input.
+//
 // The inputs are tiny files written into a fresh folder ({D} in the command and the message);
 // {S} is the shared benchmark folder, {T} the repository's tests/data, {P} the flags of a small
 // plan (coarse grid, few views) so a case that wrongly succeeds still ends quickly.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "tests/test_support.hpp"
@@ -87,6 +95,55 @@ void write_inputs(const TempDir& d) {
   write_text(d.file("broken.json"), "{\n  \"objects\": [\"builtin:sphere\",\n");
   // An output path whose parent is a regular file.
   write_text(d.file("file"), "not a folder\n");
+  // Output safety: a folder of the user's, the instance and links to it, a FIFO, a link loop.
+  std::filesystem::create_directory(d.file("full"));
+  write_text(d.file("full/notes.txt"), "the user's notes\n");
+  write_text(d.file("small.osvp"),
+             testing::read_text(testing::source_path("tests/data/small-multicover.osvp")));
+  std::filesystem::create_symlink("small.osvp", d.file("link.osvp"));
+  std::filesystem::create_symlink("loop", d.file("loop"));
+  ::mkfifo(d.file("fifo").c_str(), 0644);
+  // Inputs: a PLY whose header under-counts its vertices; costs whose sum overflows.
+  write_text(d.file("under.ply"),
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+             "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+             "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 3\n");
+  write_text(d.file("costly.txt"), "1 2\n1e308 1e308\n2 1 2\n");
+  write_text(d.file("costly.osvp"),
+             "osvp-instance 1\nname t\nrows 1\ncolumns 2\nnonzeros 2\ncosts\n1e300\n1e300\n"
+             "coverage\n2 0 1\nend\n");
+  // A claim of infeasibility for the feasible small-multicover instance.
+  write_text(d.file("infeasible_claim.json"),
+             "{\"format\": \"osvp-solution\", \"status\": \"infeasible\", \"columns\": []}\n");
+}
+
+// What a folder holds: each entry's type and bytes (regular files) or target (links).
+std::map<std::string, std::string> snapshot(const std::string& folder) {
+  std::map<std::string, std::string> out;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+       it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    const auto status = it->symlink_status();
+    const std::string key = it->path().string();
+    if (std::filesystem::is_symlink(status))
+      out[key] = "link:" + std::filesystem::read_symlink(it->path()).string();
+    else if (std::filesystem::is_regular_file(status))
+      out[key] = "file:" + testing::read_text(key);
+    else if (std::filesystem::is_fifo(status))
+      out[key] = "fifo";
+    else if (std::filesystem::is_directory(status))
+      out[key] = "dir";
+  }
+  return out;
+}
+
+void expect_intact(const std::map<std::string, std::string>& before, const std::string& folder) {
+  const auto after = snapshot(folder);
+  for (const auto& [path, what] : before) {
+    const auto it = after.find(path);
+    ASSERT_NE(it, after.end()) << path << " was removed";
+    EXPECT_EQ(it->second, what) << path << " was changed";
+  }
 }
 
 std::string expand(std::string s, const TempDir& d) {
@@ -115,6 +172,7 @@ TEST_P(BadInputCatalogue, OneLineExitCodeAndNoOutput) {
   const CatalogueCase& c = GetParam();
   TempDir dir;
   write_inputs(dir);
+  const auto before = snapshot(dir.path());
   const auto r = testing::run_osvp(expand(c.args, dir));
   EXPECT_EQ(r.exit_code, c.exit_code) << r.out << r.err;
   EXPECT_EQ(r.err, expand(c.message, dir) + "\n");
@@ -122,6 +180,7 @@ TEST_P(BadInputCatalogue, OneLineExitCodeAndNoOutput) {
     EXPECT_FALSE(std::filesystem::exists(expand(c.output, dir)));
   }
   expect_no_temporaries(dir.path());
+  expect_intact(before, dir.path());
 }
 
 // clang-format off
@@ -231,9 +290,47 @@ const CatalogueCase kCases[] = {
     {"plan_unwritable_directory", "plan {D}/tetra.off --filter none --alpha 2 {P} -o /proc/osvp-catalogue/plan", 1,
      "osvp: error: /proc/osvp-catalogue/plan: cannot create parent directory: No such file or directory", "/proc/osvp-catalogue/plan"},
     {"convert_output_is_a_directory", "convert {T}/small-multicover.osvp {D}", 1,
-     "osvp: error: {D}: cannot tell the output format from the extension '' (use .osvp, .txt, .mps, .lp or .mtx, or --format)", ""},
+     "osvp: error: {D}: cannot tell the output format from the extension '' (use .osvp, .txt, .mps, .lp or .mtx, or --to FORMAT)", ""},
     {"study_unwritable_output", "study --objects {T}/small-multicover.osvp -o /proc/osvp-catalogue.csv", 1,
      "osvp: error: /proc/osvp-catalogue.csv: cannot write: No such file or directory", "/proc/osvp-catalogue.csv"},
+    // Outputs never destroy anything (issue 16, part 2).
+    {"output_into_foreign_directory", "plan {D}/tetra.off --filter none --alpha 2 {P} -o {D}/full", 1,
+     "osvp: error: {D}/full: refusing to write into a non-empty directory that is not an osvp output (it has no .osvp-output file); give a new or empty directory", "{D}/full/plan.json"},
+    {"output_names_the_input", "solve {D}/small.osvp --out {D}/small.osvp", 1,
+     "osvp: error: {D}/small.osvp: the output names the input {D}/small.osvp; choose another output", ""},
+    {"output_links_to_the_input", "convert {D}/small.osvp {D}/link.osvp", 1,
+     "osvp: error: {D}/link.osvp: the output names the input {D}/small.osvp; choose another output", ""},
+    {"output_fifo_without_reader", "solve {D}/small.osvp --out {D}/fifo", 1,
+     "osvp: error: {D}/fifo: cannot write: the FIFO has no reader", ""},
+    // Inputs (part 3).
+    {"instance_symlink_loop", "solve {D}/loop --out {D}/out.json", 1,
+     "osvp: error: {D}/loop: cannot open: Too many levels of symbolic links", "{D}/out.json"},
+    {"mesh_symlink_loop", "plan {D}/loop {P} -o {D}/plan", 1,
+     "osvp: error: {D}/loop: cannot open: Too many levels of symbolic links", "{D}/plan"},
+    {"instance_endless_zeros", "solve /dev/zero --out {D}/out.json", 1,
+     "osvp: error: /dev/zero: not a text file (a NUL byte at offset 0)", "{D}/out.json"},
+    {"ply_under_counted_vertices", "instance {D}/under.ply -o {D}/out.osvp", 1,
+     "osvp: error: {D}/under.ply:13: PLY 'face' element has 3 values, but its properties take 1 (does the header under-count an element?)", "{D}/out.osvp"},
+    {"threads_too_many", "instance {D}/tetra.off --threads 5000 -o {D}/out.osvp", 1,
+     "osvp: error: --threads must be in [0, 256], got 5000", "{D}/out.osvp"},
+    {"orlib_costs_overflow", "solve {D}/costly.txt --solver cbc --out {D}/out.json", 1,
+     "osvp: error: {D}/costly.txt:2: the column costs sum to more than 2^53 = 9007199254740992 (from this cost on); objectives would overflow or lose precision", "{D}/out.json"},
+    {"native_costs_overflow", "solve {D}/costly.osvp --solver lp-ipopt --out {D}/out.json", 1,
+     "osvp: error: {D}/costly.osvp:7: the column costs sum to more than 2^53 = 9007199254740992 (from this cost on); objectives would overflow or lose precision", "{D}/out.json"},
+    // Claims (part 4).
+    {"verify_false_infeasible_claim", "verify {D}/small.osvp {D}/infeasible_claim.json", 5,
+     "osvp: verify: {D}/infeasible_claim.json: claims 'infeasible', but the instance has a feasible selection of 4 columns (cost 7, found by the exact back end)", ""},
+    // Messages (part 5).
+    {"convert_without_extension_or_to", "convert {D}/small.osvp {D}/noext", 1,
+     "osvp: error: {D}/noext: cannot tell the output format from the extension '' (use .osvp, .txt, .mps, .lp or .mtx, or --to FORMAT)", "{D}/noext"},
+    {"plan_on_a_directory", "plan {D}/full {P} -o {D}/plan", 1,
+     "osvp: error: {D}/full: is a directory, not a mesh file", "{D}/plan"},
+    {"plan_on_dev_null", "plan /dev/null {P} -o {D}/plan", 1,
+     "osvp: error: /dev/null: file is empty", "{D}/plan"},
+    {"pattern_count_too_large", "plan {D}/tetra.off --planner pattern --count 1000000 {P} -o {D}/plan", 1,
+     "osvp: error: --count 1000000 is more views than a generated pattern can have (at most 1000); give a pattern file with --pattern FILE", "{D}/plan"},
+    {"capture_zero_width", "capture {D}/tetra.off {D}/nope.json --width 0 --height 10 -o {D}/capture", 1,
+     "osvp: error: --width must be a positive number of pixels, got 0", "{D}/capture"},
 };
 // clang-format on
 
@@ -241,6 +338,209 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputCatalogue, ::testing::ValuesIn(kCase
                          [](const ::testing::TestParamInfo<CatalogueCase>& info) {
                            return std::string(info.param.name);
                          });
+
+// ---- Cases that need more than one command: order, concurrency, signals, devices. ----
+
+std::string osvp_command(const std::string& arguments) {
+  return "'" + testing::osvp_binary() + "' " + arguments;
+}
+
+// A small plan of tetra.off (seconds at most) into `out`.
+std::string small_plan(const TempDir& d, const std::string& mesh, const std::string& out) {
+  return expand("plan " + mesh + " --filter none --alpha 2 {P} -o " + out, d);
+}
+
+TEST(OutputSafety, PlanReplacesOnlyFilesItWrote) {
+  TempDir d;
+  write_inputs(d);
+  const std::string out = d.file("plan");
+  ASSERT_EQ(testing::run_osvp(small_plan(d, d.file("tetra.off"), out)).exit_code, 0);
+  const std::string marker = testing::read_text(out + "/.osvp-output");
+  EXPECT_EQ(marker,
+            "osvp-output 1\npath.ply\nplan.json\nplan.svg\nprior.bt\ntransforms.json\nviews.ply\n");
+  // A file of the user's in the output folder survives a second plan into it.
+  testing::write_text(out + "/notes.txt", "mine\n");
+  const auto second = testing::run_osvp(small_plan(d, d.file("tetra.off"), out));
+  EXPECT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(testing::read_text(out + "/notes.txt"), "mine\n");
+  // A file the marker does not list is not replaced: the plan is refused and nothing changes.
+  testing::write_text(out + "/.osvp-output",
+                      "osvp-output 1\npath.ply\nplan.json\nprior.bt\ntransforms.json\nviews.ply\n");
+  testing::write_text(out + "/plan.svg", "the user's drawing\n");
+  const auto before = snapshot(d.path());
+  const auto third = testing::run_osvp(small_plan(d, d.file("tetra.off"), out));
+  EXPECT_EQ(third.exit_code, 1);
+  EXPECT_EQ(third.err, "osvp: error: " + out +
+                           "/plan.svg: exists and was not written by osvp (not listed in "
+                           ".osvp-output); not replaced\n");
+  expect_intact(before, d.path());
+  expect_no_temporaries(d.path());
+}
+
+TEST(OutputSafety, CaptureRefusesAForeignDirectory) {
+  TempDir d;
+  write_inputs(d);
+  ASSERT_EQ(testing::run_osvp(small_plan(d, d.file("tetra.off"), d.file("plan"))).exit_code, 0);
+  const auto before = snapshot(d.path());
+  const auto r = testing::run_osvp("capture " + d.file("tetra.off") + " " + d.file("plan") +
+                                   " --width 8 --height 6 -o " + d.file("full"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osvp: error: " + d.file("full") +
+                       ": refusing to write into a non-empty directory that is not an osvp output "
+                       "(it has no .osvp-output file); give a new or empty directory\n");
+  expect_intact(before, d.path());
+  expect_no_temporaries(d.path());
+}
+
+// Two plans into one folder at once: the first holds the lock while it waits for its mesh (a
+// FIFO), the second fails at once in one line, then the first completes whole.
+TEST(OutputSafety, TwoPlansIntoOneDirectory) {
+  TempDir d;
+  write_inputs(d);
+  ::mkfifo(d.file("mesh.off").c_str(), 0644);
+  const std::string out = d.file("plan");
+  const std::string script =
+      "(" + osvp_command(small_plan(d, d.file("mesh.off"), out)) + " >" + d.file("a.out") + " 2>" +
+      d.file("a.err") + "; echo $? >" + d.file("a.rc") + ") & " + "i=0; while [ ! -e " +
+      d.file(".plan.tmp.lock") + " ] && [ $i -lt 400 ]; do sleep 0.05; " + "i=$((i+1)); done; " +
+      osvp_command(small_plan(d, d.file("tetra.off"), out)) + " 2>" + d.file("b.err") +
+      "; echo $? >" + d.file("b.rc") + "; cat " + d.file("tetra.off") + " >" + d.file("mesh.off") +
+      "; wait";
+  testing::run_command(script);
+  EXPECT_EQ(testing::read_text(d.file("b.rc")), "1\n");
+  EXPECT_EQ(testing::read_text(d.file("b.err")),
+            "osvp: error: " + out + ": another osvp process is writing this output directory\n");
+  EXPECT_EQ(testing::read_text(d.file("a.rc")), "0\n") << testing::read_text(d.file("a.err"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/plan.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/prior.bt"));
+  EXPECT_FALSE(std::filesystem::exists(d.file(".plan.tmp.lock")));
+  expect_no_temporaries(d.path());
+}
+
+// As root a rename onto /dev/null would replace the device by a regular file.
+TEST(OutputSafety, DevicesAndLinksAreWrittenInPlace) {
+  TempDir d;
+  write_inputs(d);
+  std::filesystem::create_symlink("/dev/null", d.file("to_null"));
+  for (const std::string& target : {std::string("/dev/null"), d.file("to_null")}) {
+    const auto r =
+        testing::run_osvp("solve " + d.file("small.osvp") + " --solver exact --out " + target);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    struct stat st {};
+    ASSERT_EQ(::stat("/dev/null", &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced";
+  }
+  EXPECT_TRUE(std::filesystem::is_symlink(d.file("to_null")));
+  // A link to a regular file: the link stays, the file it names gets the output.
+  testing::write_text(d.file("target.json"), "old\n");
+  std::filesystem::create_symlink("target.json", d.file("to_file.json"));
+  const auto r = testing::run_osvp("solve " + d.file("small.osvp") + " --solver exact --out " +
+                                   d.file("to_file.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_symlink(d.file("to_file.json")));
+  EXPECT_NE(testing::read_text(d.file("target.json")).find("osvp-solution"), std::string::npos);
+  expect_no_temporaries(d.path());
+}
+
+TEST(InputSafety, PipesAreReadLikeFiles) {
+  TempDir d;
+  write_inputs(d);
+  const auto solve = testing::run_command("cat " + d.file("small.osvp") + " | " +
+                                          osvp_command("solve /dev/stdin --solver exact"));
+  EXPECT_EQ(solve.exit_code, 0) << solve.err;
+  EXPECT_NE(solve.out.find("objective  7\n"), std::string::npos) << solve.out;
+  const auto mesh = testing::run_command(
+      "cat " + d.file("tetra.off") + " | " +
+      osvp_command("instance /dev/stdin --grid 8 --views 20 -o " + d.file("pipe.osvp")));
+  EXPECT_EQ(mesh.exit_code, 0) << mesh.err;
+  const auto file = testing::run_osvp("instance " + d.file("tetra.off") +
+                                      " --grid 8 --views 20 -o " + d.file("file.osvp"));
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  // Same voxels, views and coverage; only the recorded mesh name differs.
+  const auto coverage = [](const std::string& text) {
+    return text.substr(text.find("\ncoverage\n"));
+  };
+  EXPECT_EQ(coverage(testing::read_text(d.file("pipe.osvp"))),
+            coverage(testing::read_text(d.file("file.osvp"))));
+}
+
+// Rays longer than the farthest voxel see the same; 1e30 used to overflow and see nothing.
+TEST(InputSafety, HugeMaxRangeSeesWhatALongEnoughRangeSees) {
+  TempDir d;
+  write_inputs(d);
+  for (const char* range : {"1e30", "100"})
+    ASSERT_EQ(
+        testing::run_osvp("instance " + d.file("tetra.off") + " --grid 8 --views 20 --max-range " +
+                          range + " -o " + d.file(std::string(range) + ".osvp"))
+            .exit_code,
+        0);
+  const std::string huge = testing::read_text(d.file("1e30.osvp")),
+                    enough = testing::read_text(d.file("100.osvp"));
+  const auto coverage = [](const std::string& text) {
+    return text.substr(text.find("\ncoverage\n"));
+  };
+  EXPECT_EQ(coverage(huge), coverage(enough));
+  EXPECT_EQ(huge.find("nonzeros 0\n"), std::string::npos);
+}
+
+// assimp's ear cutting is quadratic: one face of 100000 vertices used to run for minutes.
+TEST(InputSafety, HugePolygonIsRefusedAtOnce) {
+  TempDir d;
+  std::string obj;
+  constexpr int kVertices = 100000;
+  for (int k = 0; k < kVertices; ++k)
+    obj += "v " + std::to_string(std::cos(2 * M_PI * k / kVertices)) + " " +
+           std::to_string(std::sin(2 * M_PI * k / kVertices)) + " 0\n";
+  obj += "f";
+  for (int k = 1; k <= kVertices; ++k) obj += " " + std::to_string(k);
+  testing::write_text(d.file("polygon.obj"), obj + "\n");
+  const auto before = snapshot(d.path());
+  const auto r =
+      testing::run_osvp("instance " + d.file("polygon.obj") + " -o " + d.file("out.osvp"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osvp: error: " + d.file("polygon.obj") +
+                       ":100001: a face with 100000 vertices, more than the 1000 osvp triangulates "
+                       "(split the polygon into smaller faces)\n");
+  EXPECT_FALSE(std::filesystem::exists(d.file("out.osvp")));
+  expect_intact(before, d.path());
+}
+
+TEST(Signals, SigtermWhileWaitingForAFifoWritesNothing) {
+  TempDir d;
+  write_inputs(d);
+  ::mkfifo(d.file("mesh.off").c_str(), 0644);
+  testing::run_command(
+      osvp_command(small_plan(d, d.file("mesh.off"), d.file("plan"))) + " 2>" + d.file("err") +
+      " & pid=$!; sleep 0.5; kill -TERM $pid; wait $pid; echo $? >" + d.file("rc") + "; true");
+  EXPECT_EQ(testing::read_text(d.file("rc")), "130\n");
+  EXPECT_EQ(testing::read_text(d.file("err")), "osvp: interrupted; no output written\n");
+  EXPECT_FALSE(std::filesystem::exists(d.file("plan")));
+  EXPECT_FALSE(std::filesystem::exists(d.file(".plan.tmp.lock")));
+  expect_no_temporaries(d.path());
+}
+
+TEST(Signals, WriteErrorOnStdoutFails) {
+  TempDir d;
+  write_inputs(d);
+  const auto r = testing::run_command(
+      "sh -c \"" + osvp_command("solve " + d.file("small.osvp") + " --solver exact --json") +
+      " >/dev/full\"");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "osvp: error: standard output: cannot write: No space left on device\n");
+}
+
+TEST(Claims, VerifyProvesAnInfeasibleClaim) {
+  TempDir d;
+  write_inputs(d);
+  // Row 0 demands both columns, which conflict: infeasible.
+  testing::write_text(d.file("infeasible.osvp"),
+                      "osvp-instance 1\nname t\nrows 1\ncolumns 2\nnonzeros 2\ndemands\n2\n"
+                      "conflicts 1\n0 1\ncoverage\n2 0 1\nend\n");
+  const auto r = testing::run_osvp("verify " + d.file("infeasible.osvp") + " " +
+                                   d.file("infeasible_claim.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "ok: infeasible (proved by osvp)\n");
+}
 
 }  // namespace
 }  // namespace osvp

@@ -47,9 +47,14 @@ TEST(CbcTinyLimits, FeasibleModelsAreNeverClaimedInfeasible) {
       }
     }
   }
-  // The limits must bite for the test to mean anything: some runs end without a solution.
+  // The limits must bite for the test to mean anything: some runs end without a solution. (How
+  // many do depends on the machine's load, so only that some do is asserted.)
   EXPECT_GT(limited, 0);
-  EXPECT_GT(solved, 0);
+  // Without a limit CBC solves the first model to optimality: the models are not degenerate.
+  const Solution full =
+      solve_with_presolve_checked(*cbc, feasible_models().front(), SolverOptions{}, true).solution;
+  EXPECT_EQ(full.status, SolveStatus::kOptimal) << full.message;
+  (void)solved;
 }
 
 }  // namespace

@@ -54,7 +54,6 @@ std::string read_whole_file(const std::string& path, bool text_only) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
     if (errno == EINTR) throw Interrupted();
-    if (errno == ENOENT) throw InputError(path, 0, "no such file");
     throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   }
   std::unique_ptr<int, void (*)(int*)> guard(new int(fd), [](int* p) {

@@ -91,6 +91,7 @@ Instance read_instance(const std::string& path, std::optional<InstanceFormat> fo
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, 0, "is a directory, not an instance file");
+  if (!std::filesystem::exists(path, ec) && !ec) throw InputError(path, 0, "no such file");
   // Read once and sniff the bytes, so a pipe or <(...) is read like a file.
   std::string content = read_text_file(path);
   const InstanceFormat f = format ? *format : detect_input_format(path, content);
