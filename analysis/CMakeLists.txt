@@ -4,9 +4,12 @@ add_library(osvp_analysis STATIC
   statistics/descriptive.cpp
   plan/plan_outputs.cpp
   plan/planner.cpp
+  capture/appearance.cpp
   capture/capture.cpp
+  capture/embree_scene.cpp
   capture/png_image.cpp
   capture/ray_caster.cpp
+  capture/render_image.cpp
   capture/transforms_json.cpp
   checked_solve.cpp
   checker.cpp
@@ -33,4 +36,4 @@ target_compile_definitions(osvp_analysis PRIVATE
   OSVP_OCTOMAP_VERSION="${octomap_VERSION}"
   OSVP_ASSIMP_VERSION="${assimp_VERSION}"
   OSVP_NLOPT_VERSION="${NLopt_VERSION}")
-target_link_libraries(osvp_analysis PUBLIC osvp_solvers nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT PkgConfig::CBC PNG::PNG Threads::Threads)
+target_link_libraries(osvp_analysis PUBLIC osvp_solvers nlohmann_json::nlohmann_json PRIVATE PkgConfig::IPOPT PkgConfig::CBC PNG::PNG embree Threads::Threads)

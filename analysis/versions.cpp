@@ -2,6 +2,8 @@
 
 #include <CbcConfig.h>
 #include <IpoptConfig.h>
+#include <embree3/rtcore_config.h>
+#include <png.h>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -30,6 +32,8 @@ nlohmann::ordered_json versions_json() {
   v["octomap"] = OSVP_OCTOMAP_VERSION;
   v["assimp"] = OSVP_ASSIMP_VERSION;
   v["nlopt"] = OSVP_NLOPT_VERSION;
+  v["embree"] = RTC_VERSION_STRING;
+  v["libpng"] = PNG_LIBPNG_VER_STRING;
   v["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
                "." + std::to_string(EIGEN_MINOR_VERSION);
   v["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +

@@ -5,6 +5,7 @@
 
 #include "analysis/capture/capture.hpp"
 #include "app/command_context.hpp"
+#include "app/common_options.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 
@@ -20,6 +21,11 @@ Lighting lighting_flag(const std::string& name) {
 void print_summary(const CaptureOptions& options, const CaptureReport& r, std::ostream& out) {
   out << "mesh       " << options.mesh << " (" << r.triangles << " triangles)\n";
   out << "plan       " << r.plan_file << " (" << r.frames << " frames)\n";
+  out << "appearance " << appearance_name(r.appearance);
+  if (r.appearance == Appearance::kProcedural)
+    out << " (seed " << r.procedural.seed << ", frequency " << r.procedural.frequency << ")";
+  if (!r.appearance_note.empty()) out << "; textures not used: " << r.appearance_note;
+  out << "\n";
   out << "images     " << r.frames << " x " << r.camera.width << "x" << r.camera.height
       << " RGBA PNG\n";
   out << "time       " << format_fixed(r.load_seconds, 3) << " s  load mesh and build BVH\n";
@@ -36,6 +42,7 @@ void add_capture_command(CLI::App& app, CommandContext& context) {
   struct Args {
     CaptureOptions capture;
     std::string light = "fixed";
+    std::string appearance = "auto";
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -62,6 +69,13 @@ void add_capture_command(CLI::App& app, CommandContext& context) {
                   "fixed: a light fixed in the world (the same colour of a point in every view); "
                   "headlight: a light at the camera")
       ->capture_default_str();
+  cmd->add_option("--appearance", args->appearance,
+                  "auto: the mesh's vertex colours, else its (PNG) textures, else a procedural "
+                  "solid texture; or one of vertex-colors, texture, procedural, uniform (grey)")
+      ->capture_default_str();
+  add_seed_option(*cmd, args->capture.render.procedural.seed,
+                  "seed of the procedural solid texture (--appearance procedural, or auto on a "
+                  "mesh without colours)");
   cmd->add_option("--ambient", args->capture.render.ambient, "ambient share of the light, [0, 1]")
       ->capture_default_str();
   cmd->add_option("--threads", args->capture.render.threads, "render threads (0 = all cores)")
@@ -69,6 +83,11 @@ void add_capture_command(CLI::App& app, CommandContext& context) {
   cmd->callback([args, &context] {
     context.run = [args, &context] {
       args->capture.render.lighting = lighting_flag(args->light);
+      const auto appearance = parse_appearance_choice(args->appearance);
+      if (!appearance)
+        throw InputError("--appearance '" + args->appearance +
+                         "' is not one of auto, vertex-colors, texture, procedural, uniform");
+      args->capture.render.appearance = *appearance;
       if (args->capture.render.threads < 0) throw InputError("--threads must be >= 0");
       if (!(args->capture.render.ambient >= 0 && args->capture.render.ambient <= 1))
         throw InputError("--ambient must be in [0, 1]");

@@ -17,6 +17,7 @@ add_library(osvp_instances STATIC
   mesh/mesh_file_guard.cpp
   mesh/mesh_loader.cpp
   mesh/normalization.cpp
+  mesh/texture_image.cpp
   mesh/triangle_mesh.cpp
   voxels/occupancy_grid.cpp
   voxels/shell_closure.cpp
@@ -34,4 +35,4 @@ add_dependencies(osvp_instances osvp_git_commit)
 target_include_directories(osvp_instances PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OSVP_GENERATED_DIR})
 target_link_libraries(osvp_instances PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
 # The visibility stage (mesh -> voxels -> views -> visibility): assimp, OctoMap, NLopt, threads.
-target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt Threads::Threads)
+target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt PNG::PNG Threads::Threads)

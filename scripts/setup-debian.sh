@@ -9,6 +9,7 @@ packages=(
   # libraries (see DEVELOPERS.md for what each is used for)
   coinor-libipopt-dev coinor-libcbc-dev libnlopt-cxx-dev libsuitesparse-dev libeigen3-dev
   liboctomap-dev libassimp-dev libgtest-dev libcli11-dev nlohmann-json3-dev libpng-dev
+  libembree-dev
   # independent solvers the tests run on exported files
   coinor-cbc glpk-utils
   # fuzzing and sanitizers, formatting

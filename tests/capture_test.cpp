@@ -14,6 +14,7 @@
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "instances/mesh/builtin_shapes.hpp"
+#include "instances/mesh/mesh_loader.hpp"
 #include "instances/mesh/normalization.hpp"
 #include "tests/test_support.hpp"
 
@@ -60,52 +61,56 @@ TEST(RayCaster, HitsTheSphereWhereTheAnalyticIntersectionIs) {
   // t(r) = -b - sqrt(b^2 - |o|^2 + r^2), b = o . d. The icosphere lies between its inscribed
   // sphere (radius r_in, the smallest distance of a face plane to the centre) and the unit
   // sphere through its vertices, so the hit lies in [t(1), t(r_in)].
-  const MeshRayCaster caster(normalize_mesh(builtin_shape("sphere")).mesh);
-  double inscribed = 1;
-  for (const auto& t : caster.mesh().triangles) {
-    const auto& a = caster.mesh().vertices[t[0]];
-    const Eigen::Vector3d n =
-        (caster.mesh().vertices[t[1]] - a).cross(caster.mesh().vertices[t[2]] - a).normalized();
-    inscribed = std::min(inscribed, std::abs(n.dot(a)));
+  // Embree works in single precision: its hits are within 1e-6 instead of 1e-12.
+  for (const auto& [engine, eps] :
+       {std::pair{RayEngine::kOwnBvh, 1e-12}, {RayEngine::kEmbree, 1e-6}}) {
+    const MeshRayCaster caster(normalize_mesh(builtin_shape("sphere")).mesh, engine);
+    double inscribed = 1;
+    for (const auto& t : caster.mesh().triangles) {
+      const auto& a = caster.mesh().vertices[t[0]];
+      const Eigen::Vector3d n =
+          (caster.mesh().vertices[t[1]] - a).cross(caster.mesh().vertices[t[2]] - a).normalized();
+      inscribed = std::min(inscribed, std::abs(n.dot(a)));
+    }
+    ASSERT_GT(inscribed, 0.99);
+    Random random(3);
+    for (int r = 0; r < 2000; ++r) {
+      const Eigen::Vector3d o =
+          3 * Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
+                              2 * random.uniform() - 1)
+                  .normalized();
+      Eigen::Vector3d target;
+      do {
+        target = Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
+                                 2 * random.uniform() - 1) *
+                 0.9;
+      } while (target.norm() > 0.9);
+      const Eigen::Vector3d d = (target - o).normalized();
+      const auto hit = caster.intersect(o, d);
+      ASSERT_TRUE(hit) << r;
+      const double b = o.dot(d);
+      const auto t_at = [&](double radius) {
+        return -b - std::sqrt(b * b - o.squaredNorm() + radius * radius);
+      };
+      EXPECT_GE(hit->t, t_at(1) - eps) << r;
+      EXPECT_LE(hit->t, t_at(inscribed) + eps) << r;
+      // The reported triangle and barycentrics give the hit point.
+      const auto& tri = caster.mesh().triangles[static_cast<std::size_t>(hit->triangle)];
+      const auto& vs = caster.mesh().vertices;
+      const Eigen::Vector3d point =
+          (1 - hit->u - hit->v) * vs[tri[0]] + hit->u * vs[tri[1]] + hit->v * vs[tri[2]];
+      EXPECT_LT((point - (o + hit->t * d)).norm(), eps);
+    }
+    // A ray that misses, and one stopped by t_max.
+    EXPECT_FALSE(caster.intersect({0, 0, 3}, {0, 1, 0}));
+    EXPECT_FALSE(caster.intersect({0, 0, 3}, {0, 0, -1}, 1.5));
+    EXPECT_TRUE(caster.intersect({0, 0, 3}, {0, 0, -1}, 2.5));
   }
-  ASSERT_GT(inscribed, 0.99);
-  Random random(3);
-  for (int r = 0; r < 2000; ++r) {
-    const Eigen::Vector3d o =
-        3 * Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
-                            2 * random.uniform() - 1)
-                .normalized();
-    Eigen::Vector3d target;
-    do {
-      target = Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
-                               2 * random.uniform() - 1) *
-               0.9;
-    } while (target.norm() > 0.9);
-    const Eigen::Vector3d d = (target - o).normalized();
-    const auto hit = caster.intersect(o, d);
-    ASSERT_TRUE(hit) << r;
-    const double b = o.dot(d);
-    const auto t_at = [&](double radius) {
-      return -b - std::sqrt(b * b - o.squaredNorm() + radius * radius);
-    };
-    EXPECT_GE(hit->t, t_at(1) - 1e-12) << r;
-    EXPECT_LE(hit->t, t_at(inscribed) + 1e-12) << r;
-    // The reported triangle and barycentrics give the hit point.
-    const auto& tri = caster.mesh().triangles[static_cast<std::size_t>(hit->triangle)];
-    const auto& vs = caster.mesh().vertices;
-    const Eigen::Vector3d point =
-        (1 - hit->u - hit->v) * vs[tri[0]] + hit->u * vs[tri[1]] + hit->v * vs[tri[2]];
-    EXPECT_LT((point - (o + hit->t * d)).norm(), 1e-12);
-  }
-  // A ray that misses, and one stopped by t_max.
-  EXPECT_FALSE(caster.intersect({0, 0, 3}, {0, 1, 0}));
-  EXPECT_FALSE(caster.intersect({0, 0, 3}, {0, 0, -1}, 1.5));
-  EXPECT_TRUE(caster.intersect({0, 0, 3}, {0, 0, -1}, 2.5));
 }
 
 TEST(RayCaster, HierarchyFindsWhatBruteForceFinds) {
   // The mug has concave parts and thin walls: near and far hits, many overlapping boxes.
-  const MeshRayCaster caster(normalize_mesh(builtin_shape("default")).mesh);
+  const MeshRayCaster caster(normalize_mesh(builtin_shape("default")).mesh, RayEngine::kOwnBvh);
   EXPECT_GT(caster.num_nodes(), 100);
   Random random(9);
   int hits = 0;
@@ -160,12 +165,13 @@ TEST(RayCaster, VertexColoursComeThroughWithTheShading) {
             (std::vector<int>{expected, 0, 0, 255}));
   EXPECT_EQ(std::vector<int>(image.at(gx, gy), image.at(gx, gy) + 4),
             (std::vector<int>{0, expected, 0, 255}));
-  // Without colours: the neutral grey. With the headlight: brighter where the surface faces the
-  // camera.
-  TriangleMesh grey = mesh;
-  grey.vertex_colors.clear();
-  const RgbaImage grey_image = render_image(MeshRayCaster(grey), camera, pose);
-  EXPECT_EQ(grey_image.at(rx, ry)[0], static_cast<std::uint8_t>(std::lround(0.7 * expected)));
+  // The uniform appearance: the neutral grey. With the headlight: brighter where the surface
+  // faces the camera.
+  RenderOptions uniform;
+  uniform.appearance = AppearanceChoice::kUniform;
+  const RgbaImage grey_image = render_image(caster, camera, pose, uniform);
+  EXPECT_EQ(grey_image.at(rx, ry)[0],
+            static_cast<std::uint8_t>(std::lround(255 * 0.7 * (0.3 + 0.7 / std::sqrt(1.13)))));
   RenderOptions headlight;
   headlight.lighting = Lighting::kHeadlight;
   const RgbaImage lit = render_image(caster, camera, pose, headlight);
@@ -174,14 +180,22 @@ TEST(RayCaster, VertexColoursComeThroughWithTheShading) {
 }
 
 TEST(RayCaster, ImagesDoNotDependOnTheThreadCount) {
-  const MeshRayCaster caster(normalize_mesh(builtin_shape("default")).mesh);
-  RenderOptions one, three;
-  one.threads = 1;
-  three.threads = 3;
-  CameraIntrinsics small;
-  small = rescale_intrinsics(small, 160, 120);
+  // The procedural appearance (the mug has no colours), both engines, an image size that is not a
+  // multiple of the tiles or packets.
+  const TriangleMesh mesh = normalize_mesh(builtin_shape("default")).mesh;
+  const CameraIntrinsics small = rescale_intrinsics(CameraIntrinsics{}, 203, 141);
   const CameraPose pose = look_at({1.5, -2, 1.8});
-  EXPECT_TRUE(render_image(caster, small, pose, one) == render_image(caster, small, pose, three));
+  for (const RayEngine engine : {RayEngine::kEmbree, RayEngine::kOwnBvh}) {
+    const MeshRayCaster caster(mesh, engine);
+    RenderOptions options;
+    options.threads = 1;
+    const RgbaImage one = render_image(caster, small, pose, options);
+    EXPECT_GT(opaque_pixels(one), 2000);
+    for (const int threads : {2, 3, 7}) {
+      options.threads = threads;
+      EXPECT_TRUE(render_image(caster, small, pose, options) == one) << threads;
+    }
+  }
 }
 
 TEST(PngImage, WritesAndReadsBackTheSamePixels) {
@@ -194,6 +208,24 @@ TEST(PngImage, WritesAndReadsBackTheSamePixels) {
     image.pixels.push_back(static_cast<std::uint8_t>(random.below(256)));
   write_png(dir.file("a.png"), image);
   EXPECT_TRUE(read_png(dir.file("a.png")) == image);
+  // Every zlib level is lossless; higher levels are not larger on compressible pixels.
+  RgbaImage smooth;
+  smooth.width = 64;
+  smooth.height = 64;
+  for (int i = 0; i < 64 * 64; ++i)
+    for (int c = 0; c < 4; ++c)
+      smooth.pixels.push_back(static_cast<std::uint8_t>((i / 64 + c) % 7));
+  std::size_t previous = SIZE_MAX;
+  for (const int level : {0, 1, 6, 9}) {
+    const std::string file = dir.file("level" + std::to_string(level) + ".png");
+    write_png(file, smooth, level);
+    EXPECT_TRUE(read_png(file) == smooth) << level;
+    const std::size_t size = encode_png(smooth, level).size();
+    EXPECT_LE(size, previous) << level;
+    previous = size;
+    fs::remove(file);
+  }
+  EXPECT_THROW(encode_png(smooth, 10), std::invalid_argument);
   testing::write_text(dir.file("bad.png"), "not a png");
   EXPECT_THROW(read_png(dir.file("bad.png")), InputError);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}), 2);
@@ -354,6 +386,7 @@ TEST(CaptureCommand, RendersEveryFrameIntoACompleteDataset) {
   const auto r = run_osvp("capture builtin:sphere '" + plan + "' -o '" + dir.file("data") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("3 x 640x480"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("appearance procedural (seed 1, frequency 4)"), std::string::npos) << r.out;
   EXPECT_EQ(files_under(dir.file("data")),
             (std::set<std::string>{"images/", "images/view_000.png", "images/view_001.png",
                                    "images/view_002.png", "transforms.json"}));
@@ -420,6 +453,12 @@ TEST(CaptureCommand, BadInputsGiveOneLineErrorsAndWriteNothing) {
        "--light"},
       {"builtin:sphere '" + dir.file("good.json") + "' -o '" + dir.file("good.json") + "'",
        "must be a directory"},
+      {"builtin:sphere '" + dir.file("good.json") + "' -o '" + dir.file("out") +
+           "' --appearance wood",
+       "--appearance 'wood'"},
+      {"builtin:sphere '" + dir.file("good.json") + "' -o '" + dir.file("out") +
+           "' --appearance vertex-colors",
+       "no vertex colours"},
   };
   for (const auto& c : cases) {
     const auto r = run_osvp("capture " + c.args);
@@ -446,6 +485,302 @@ TEST(CaptureDataset, MeshIsRotatedThenNormalizedLikeThePrior) {
   const double radius = std::sqrt(0.8 * 0.8 + 0.6 * 0.6 + 0.4 * 0.4);
   EXPECT_NEAR(max_norm, 1.0, 1e-12);
   EXPECT_NEAR(max_y, 0.8 / radius, 1e-12);
+}
+
+// Embree against the own BVH (double precision, independently tested against brute force
+// above): the same hits up to single-precision rounding. Where a ray passes within rounding of
+// an edge, the two may pick either triangle of the edge, or one may miss a grazing hit; both are
+// allowed only that close to an edge.
+double edge_margin(const RayHit& hit) {
+  return std::min({hit.u, hit.v, 1 - hit.u - hit.v});
+}
+
+TEST(RayCaster, EmbreeFindsWhatTheOwnBvhFinds) {
+  for (const std::string name : {"default", "sphere", "torus", "cup"}) {
+    const TriangleMesh mesh = normalize_mesh(builtin_shape(name)).mesh;
+    const MeshRayCaster own(mesh, RayEngine::kOwnBvh), embree(mesh, RayEngine::kEmbree);
+    EXPECT_EQ(embree.num_nodes(), 0);
+    Random random(11);
+    int hits = 0, same_triangle = 0;
+    constexpr int kRays = 4000;
+    for (int r = 0; r < kRays; ++r) {
+      const Eigen::Vector3d o = (1.2 + 2 * random.uniform()) *
+                                Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
+                                                2 * random.uniform() - 1)
+                                    .normalized();
+      const Eigen::Vector3d target(random.uniform() - 0.5, random.uniform() - 0.5,
+                                   random.uniform() - 0.5);
+      const Eigen::Vector3d d = (target - o).normalized();
+      const auto a = own.intersect(o, d);
+      const auto b = embree.intersect(o, d);
+      if (a.has_value() != b.has_value()) {
+        EXPECT_LT(edge_margin(a ? *a : *b), 1e-4) << name << " ray " << r;
+        continue;
+      }
+      if (!a) continue;
+      ++hits;
+      EXPECT_NEAR(b->t, a->t, 1e-5) << name << " ray " << r;
+      if (a->triangle == b->triangle) {
+        ++same_triangle;
+        // The points the barycentrics give: single precision is ill-conditioned for grazing
+        // rays, so 1e-4 object units (a fiftieth of a pixel at the view radius) and not 1e-6.
+        const auto& tri = mesh.triangles[static_cast<std::size_t>(a->triangle)];
+        const auto point = [&](const RayHit& h) {
+          return Eigen::Vector3d((1 - h.u - h.v) * mesh.vertices[tri[0]] +
+                                 h.u * mesh.vertices[tri[1]] + h.v * mesh.vertices[tri[2]]);
+        };
+        EXPECT_LT((point(*a) - point(*b)).norm(), 1e-4) << name << " ray " << r;
+      } else {
+        EXPECT_LT(edge_margin(*a), 1e-4) << name << " ray " << r;
+      }
+    }
+    EXPECT_GT(hits, kRays / 4) << name;
+    EXPECT_GE(same_triangle, hits - hits / 200) << name;  // at most 0.5 % near edges
+  }
+  // t_max and packets: a packet gives the single-ray hits.
+  const MeshRayCaster embree(normalize_mesh(builtin_shape("sphere")).mesh);
+  EXPECT_FALSE(embree.intersect({0, 0, 3}, {0, 0, -1}, 1.5));
+  EXPECT_TRUE(embree.intersect({0, 0, 3}, {0, 0, -1}, 2.5));
+  std::vector<Eigen::Vector3d> directions;
+  for (int k = 0; k < 13; ++k)
+    directions.push_back(Eigen::Vector3d(0.03 * k - 0.2, 0.4 - 0.05 * k, -1).normalized());
+  std::vector<std::optional<RayHit>> packet(13);
+  embree.intersect_packet({0, 0, 3}, directions.data(), 13, packet.data());
+  int packet_hits = 0;
+  for (int k = 0; k < 13; ++k) {
+    const auto single = embree.intersect({0, 0, 3}, directions[static_cast<std::size_t>(k)]);
+    ASSERT_EQ(packet[static_cast<std::size_t>(k)].has_value(), single.has_value()) << k;
+    if (!single) continue;
+    ++packet_hits;
+    EXPECT_EQ(packet[static_cast<std::size_t>(k)]->triangle, single->triangle) << k;
+    EXPECT_NEAR(packet[static_cast<std::size_t>(k)]->t, single->t, 1e-6) << k;
+  }
+  EXPECT_GT(packet_hits, 5);
+}
+
+TEST(RayCaster, EnginesRenderTheSameImage) {
+  // Pixels differ only where a ray passes within rounding of an edge or the silhouette.
+  const TriangleMesh mesh = normalize_mesh(builtin_shape("default")).mesh;
+  const CameraIntrinsics camera = rescale_intrinsics(CameraIntrinsics{}, 320, 240);
+  const CameraPose pose = look_at({2, 1.2, 1.5});
+  const RgbaImage a = render_image(MeshRayCaster(mesh, RayEngine::kOwnBvh), camera, pose);
+  const RgbaImage b = render_image(MeshRayCaster(mesh, RayEngine::kEmbree), camera, pose);
+  int differ = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+    int most = 0;
+    for (std::size_t c = 0; c < 4; ++c)
+      most = std::max(most, std::abs(a.pixels[i + c] - b.pixels[i + c]));
+    differ += most > 1 ? 1 : 0;
+  }
+  EXPECT_GT(opaque_pixels(a), 10000);
+  EXPECT_LT(differ, opaque_pixels(a) / 500);
+}
+
+// A square [-1, 1]^2 in the plane z = 0 textured with a 16 x 16 image of four uniform 8 x 8
+// blocks: rows 0-7 (the top, v > 1/2, y > 0) red | green, rows 8-15 blue | (200, 100, 50).
+TriangleMesh textured_square() {
+  TriangleMesh mesh;
+  mesh.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const Eigen::Vector2f uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  mesh.corner_uvs = {{uv[0], uv[1], uv[2]}, {uv[0], uv[2], uv[3]}};
+  mesh.triangle_textures = {0, 0};
+  TextureImage texture;
+  texture.width = texture.height = 16;
+  texture.source = "blocks";
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const std::array<std::uint8_t, 3> block[2][2] = {{{255, 0, 0}, {0, 255, 0}},
+                                                       {{0, 0, 255}, {200, 100, 50}}};
+      for (const std::uint8_t c : block[y / 8][x / 8]) texture.rgb.push_back(c);
+    }
+  mesh.textures = {texture};
+  return mesh;
+}
+
+TEST(Texture, RendersTheTexelColoursExpectedByHand) {
+  const TriangleMesh mesh = textured_square();
+  ASSERT_TRUE(mesh.has_texture());
+  EXPECT_EQ(resolve_appearance(mesh, AppearanceChoice::kAuto), Appearance::kTexture);
+  const CameraIntrinsics camera;
+  const CameraPose pose = look_at({0, 0, 3});
+  for (const RayEngine engine : {RayEngine::kEmbree, RayEngine::kOwnBvh}) {
+    const RgbaImage image = render_image(MeshRayCaster(mesh, engine), camera, pose);
+    // Fixed light: intensity 0.3 + 0.7 / sqrt(1.13) on the normal (0, 0, +-1) facing the camera.
+    const double intensity = 0.3 + 0.7 / std::sqrt(1.13);
+    const auto expect = [&](const Eigen::Vector3d& point, std::array<int, 3> texel) {
+      const Eigen::Vector2d p = *project(camera, pose, point);
+      const std::uint8_t* rgba = image.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(rgba[c], std::lround(intensity * texel[static_cast<std::size_t>(c)]))
+            << point.transpose() << " channel " << c;
+      EXPECT_EQ(rgba[3], 255);
+    };
+    expect({-0.5, 0.5, 0}, {255, 0, 0});
+    expect({0.5, 0.5, 0}, {0, 255, 0});
+    expect({-0.5, -0.5, 0}, {0, 0, 255});
+    expect({0.5, -0.5, 0}, {200, 100, 50});
+    expect({0.9, -0.1, 0}, {200, 100, 50});  // in the second triangle
+    EXPECT_TRUE(pixel_is_clear(image, 0, 0));
+  }
+  // Bilinear between texel centres, repeating outside [0, 1].
+  const TextureImage& t = mesh.textures[0];
+  EXPECT_FLOAT_EQ(sample_texture(t, {0.5f, 0.75f}).x(), 0.5f);  // halfway red | green
+  EXPECT_FLOAT_EQ(sample_texture(t, {0.5f, 0.75f}).y(), 0.5f);
+  EXPECT_EQ(sample_texture(t, {1.25f, -0.25f}), sample_texture(t, {0.25f, 0.75f}));
+  EXPECT_FLOAT_EQ(sample_texture(t, {1.25f, -0.25f}).x(), 1.0f);
+}
+
+TEST(Texture, InconsistentTextureDataAreRejected) {
+  TriangleMesh mesh = textured_square();
+  mesh.triangle_textures[1] = 1;
+  EXPECT_THROW(MeshRayCaster{mesh}, InputError);
+  mesh = textured_square();
+  mesh.corner_uvs.pop_back();
+  EXPECT_THROW(MeshRayCaster{mesh}, InputError);
+  mesh = textured_square();
+  mesh.textures[0].rgb.pop_back();
+  EXPECT_THROW(MeshRayCaster{mesh}, InputError);
+  mesh = textured_square();
+  mesh.textures.clear();
+  mesh.corner_uvs.clear();
+  mesh.triangle_textures.clear();
+  EXPECT_EQ(resolve_appearance(mesh, AppearanceChoice::kAuto), Appearance::kProcedural);
+  EXPECT_THROW(resolve_appearance(mesh, AppearanceChoice::kTexture), InputError);
+}
+
+TEST(Texture, LoaderReadsUvsAndAPngTextureBesideTheMesh) {
+  // An OBJ square with a material whose diffuse map is a PNG next to it, and one whose map is a
+  // JPEG (not decoded: the mesh loads untextured and says why).
+  TempDir dir;
+  const TriangleMesh square = textured_square();
+  RgbaImage rgba;
+  rgba.width = rgba.height = 16;
+  for (std::size_t i = 0; i < 256; ++i) {
+    for (std::size_t c = 0; c < 3; ++c) rgba.pixels.push_back(square.textures[0].rgb[3 * i + c]);
+    rgba.pixels.push_back(i % 3 == 0 ? 0 : 255);  // alpha is dropped, not composited
+  }
+  write_png(dir.file("blocks.png"), rgba);
+  const std::string obj =
+      "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\n"
+      "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+  testing::write_text(dir.file("png.mtl"), "newmtl m\nKd 1 1 1\nmap_Kd blocks.png\n");
+  testing::write_text(dir.file("png.obj"), "mtllib png.mtl\n" + obj);
+  const TriangleMesh mesh = load_mesh(dir.file("png.obj"));
+  ASSERT_TRUE(mesh.has_texture()) << mesh.texture_note;
+  ASSERT_EQ(mesh.textures.size(), 1u);
+  EXPECT_EQ(mesh.textures[0].rgb, square.textures[0].rgb);
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+  ASSERT_EQ(mesh.corner_uvs.size(), 2u);
+  // Corner uvs follow the corners: uv = (x + 1) / 2, (y + 1) / 2 at every corner.
+  for (std::size_t t = 0; t < 2; ++t)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& p = mesh.vertices[static_cast<std::size_t>(mesh.triangles[t][k])];
+      EXPECT_EQ(mesh.corner_uvs[t][k], Eigen::Vector2f((p.x() + 1) / 2, (p.y() + 1) / 2));
+    }
+
+  testing::write_text(dir.file("photo.jpg"), "\xff\xd8\xff\xe0 not really a jpeg");
+  testing::write_text(dir.file("jpg.mtl"), "newmtl m\nmap_Kd photo.jpg\n");
+  testing::write_text(dir.file("jpg.obj"), "mtllib jpg.mtl\n" + obj);
+  const TriangleMesh untextured = load_mesh(dir.file("jpg.obj"));
+  EXPECT_FALSE(untextured.has_texture());
+  EXPECT_NE(untextured.texture_note.find("photo.jpg is JPEG"), std::string::npos)
+      << untextured.texture_note;
+  EXPECT_EQ(resolve_appearance(untextured, AppearanceChoice::kAuto), Appearance::kProcedural);
+}
+
+TEST(Texture, WeldingKeepsTheUvsOfASeam) {
+  // Two triangles share an edge by position but not by uv (a seam): the vertices weld, each
+  // triangle keeps its corner uvs; a degenerate triangle is dropped with its uvs.
+  TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 2, 0}};
+  mesh.triangles = {{0, 1, 2}, {0, 0, 6}, {3, 5, 4}};
+  mesh.corner_uvs = {{Eigen::Vector2f(0, 0), {0.5f, 0}, {0, 0.5f}},
+                     {Eigen::Vector2f(9, 9), {9, 9}, {9, 9}},
+                     {Eigen::Vector2f(0.9f, 0.1f), {1, 1}, {0.6f, 0.6f}}};
+  mesh.triangle_textures = {0, 0, 0};
+  mesh.textures = textured_square().textures;
+  const TriangleMesh welded = weld_and_clean(mesh);
+  EXPECT_EQ(welded.vertices.size(), 4u);
+  ASSERT_EQ(welded.triangles.size(), 2u);
+  ASSERT_TRUE(welded.has_texture());
+  EXPECT_EQ(welded.corner_uvs[0], mesh.corner_uvs[0]);
+  EXPECT_EQ(welded.corner_uvs[1], mesh.corner_uvs[2]);
+  EXPECT_EQ(welded.triangles[1][0], welded.triangles[0][1]);  // welded: the shared corner
+}
+
+TEST(ProceduralTexture, ASurfacePointHasTheSameColourInEveryView) {
+  // The pixel (320, 240) of a camera with its principal point at that pixel's centre looks along
+  // the optical axis; look_at(C, P) puts P on it. Two views of the same point P from different
+  // sides of its normal give the colour computed by hand from ProceduralTexture::colour(P).
+  const TriangleMesh mesh = normalize_mesh(builtin_shape("sphere")).mesh;
+  const MeshRayCaster caster(mesh);
+  CameraIntrinsics camera;
+  camera.cx = 320.5;
+  camera.cy = 240.5;
+  const RenderOptions options;
+  const ProceduralTexture texture(options.procedural);
+  const Eigen::Vector3d light = options.light_direction.normalized();
+  int distinct = 0;
+  Eigen::Vector3f previous(-1, -1, -1);
+  for (const std::size_t t : {100u, 1234u, 2500u, 4000u}) {
+    const auto& tri = mesh.triangles[t];
+    const Eigen::Vector3d a = mesh.vertices[tri[0]], b = mesh.vertices[tri[1]],
+                          c = mesh.vertices[tri[2]];
+    const Eigen::Vector3d point = 0.2 * a + 0.5 * b + 0.3 * c;
+    Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
+    if (normal.dot(point) < 0) normal = -normal;
+    const Eigen::Vector3d side = normal.unitOrthogonal();
+    const Eigen::Vector3f albedo = texture.colour(point);
+    const double intensity = 0.3 + 0.7 * std::max(0.0, normal.dot(light));
+    for (const double s : {0.4, -0.4}) {
+      const CameraPose pose = look_at(point + 2.5 * (normal + s * side).normalized(), point);
+      const RgbaImage image = render_image(caster, camera, pose, options);
+      const std::uint8_t* rgba = image.at(320, 240);
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(rgba[ch], std::lround(255 * intensity * albedo[ch]), 1)
+            << "triangle " << t << " side " << s << " channel " << ch;
+    }
+    distinct += (albedo - previous).cwiseAbs().maxCoeff() > 0.05f ? 1 : 0;
+    previous = albedo;
+  }
+  EXPECT_EQ(distinct, 4);  // the points do not all have one colour
+}
+
+TEST(ProceduralTexture, IsSeededAndHasStrongLocalContrast) {
+  ProceduralTextureOptions options;
+  const ProceduralTexture texture(options);
+  EXPECT_EQ(texture.colour({0.3, -0.2, 0.7}), ProceduralTexture(options).colour({0.3, -0.2, 0.7}));
+  options.seed = 2;
+  const ProceduralTexture other(options);
+  // Over random points of the unit cube: every channel spreads over [0, 1], and points 0.05 apart
+  // (a fifth of a first-octave cell) differ visibly on average.
+  Random random(5);
+  double sum[3] = {0, 0, 0}, squares[3] = {0, 0, 0}, neighbour = 0, seeds = 0;
+  constexpr int kPoints = 2000;
+  for (int k = 0; k < kPoints; ++k) {
+    const Eigen::Vector3d p(2 * random.uniform() - 1, 2 * random.uniform() - 1,
+                            2 * random.uniform() - 1);
+    const Eigen::Vector3f c = texture.colour(p);
+    for (int ch = 0; ch < 3; ++ch) {
+      sum[ch] += c[ch];
+      squares[ch] += c[ch] * c[ch];
+    }
+    const Eigen::Vector3d step =
+        0.05 *
+        Eigen::Vector3d(random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5)
+            .normalized();
+    neighbour += (texture.colour(p + step) - c).cwiseAbs().sum() / 3;
+    seeds += (other.colour(p) - c).cwiseAbs().sum() / 3;
+  }
+  for (int ch = 0; ch < 3; ++ch) {
+    const double mean = sum[ch] / kPoints;
+    const double sd = std::sqrt(squares[ch] / kPoints - mean * mean);
+    EXPECT_NEAR(mean, 0.5, 0.1) << ch;
+    EXPECT_GT(sd, 0.2) << ch;
+  }
+  EXPECT_GT(neighbour / kPoints, 0.05);
+  EXPECT_GT(seeds / kPoints, 0.2);
 }
 
 }  // namespace

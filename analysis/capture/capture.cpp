@@ -115,6 +115,10 @@ CaptureReport capture_dataset(const CaptureOptions& options,
       plan.osvp ? plan.osvp->mesh_rotation : Eigen::Matrix3d::Identity();
   const MeshRayCaster caster(mesh_in_plan_frame(load_mesh_source(options.mesh), rotation));
   report.triangles = static_cast<std::int64_t>(caster.mesh().triangles.size());
+  report.appearance = resolve_appearance(caster.mesh(), options.render.appearance);
+  if (report.appearance != Appearance::kTexture)
+    report.appearance_note = caster.mesh().texture_note;
+  report.procedural = options.render.procedural;
   report.load_seconds = seconds_since(load_start);
 
   const auto fill = [&](const std::string& dir) {

@@ -10,6 +10,11 @@
 // farthest vertex at radius 1). The normalization recorded in the plan is the prior's and is not
 // used: the true object is what the robot centres its views on.
 //
+// Appearance: the true mesh is rendered with its own colours where it has them (vertex colours,
+// else its textures), else with the seeded procedural solid texture, on a constant background
+// (appearance.hpp, ray_caster.hpp). The report says which appearance the mesh got and, when a
+// file's textures could not be used, why (TriangleMesh::texture_note).
+//
 // Where the files go: DIR defaults to the plan's directory. If DIR is another directory, the
 // plan's transforms.json is copied there byte for byte, so DIR alone is the dataset. With an image
 // size override (width, height), the intrinsics change, so DIR must differ from the plan's
@@ -43,7 +48,10 @@ struct CaptureReport {
   std::string out_dir;
   std::int32_t frames = 0;
   std::int64_t triangles = 0;
-  CameraIntrinsics camera;  // of the written images
+  CameraIntrinsics camera;                          // of the written images
+  Appearance appearance = Appearance::kProcedural;  // what the mesh was rendered with
+  std::string appearance_note;                      // why its textures were not used, or empty
+  ProceduralTextureOptions procedural;              // used if appearance == kProcedural
   double load_seconds = 0;  // mesh loading, placement and the ray caster's hierarchy
   double render_seconds = 0;
   double write_seconds = 0;  // PNG encoding and files

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
+#include "analysis/capture/embree_scene.hpp"
 #include "instances/base/error.hpp"
 
 namespace osvp {
@@ -68,10 +67,6 @@ Eigen::Vector3d safe_inverse(const Eigen::Vector3d& d) {
     inverse[a] = 1.0 / c;
   }
   return inverse;
-}
-
-std::uint8_t to_byte(double value) {
-  return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(value, 0.0, 1.0)));
 }
 
 }  // namespace
@@ -180,17 +175,26 @@ class MeshRayCaster::Builder {
   std::vector<Eigen::Vector3d> centroids_;
 };
 
-MeshRayCaster::MeshRayCaster(TriangleMesh mesh) : mesh_(std::move(mesh)) {
+MeshRayCaster::MeshRayCaster(TriangleMesh mesh, RayEngine engine)
+    : mesh_(std::move(mesh)), engine_(engine) {
   if (mesh_.triangles.empty()) throw InputError("the mesh to render has no triangle");
   for (const auto& v : mesh_.vertices)
     if (!v.allFinite()) throw InputError("the mesh to render has a non-finite vertex");
+  for (const auto& t : mesh_.triangles)
+    for (const auto v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= mesh_.vertices.size())
+        throw InputError("the mesh to render has a triangle with a vertex index out of range");
+  check_appearance(mesh_);
   triangles_.reserve(mesh_.triangles.size());
   for (const auto& t : mesh_.triangles) {
     const Eigen::Vector3d& a = mesh_.vertices[static_cast<std::size_t>(t[0])];
     triangles_.push_back({a, mesh_.vertices[static_cast<std::size_t>(t[1])] - a,
                           mesh_.vertices[static_cast<std::size_t>(t[2])] - a});
   }
-  Builder(*this).build();
+  if (engine_ == RayEngine::kEmbree)
+    embree_ = std::make_shared<const EmbreeScene>(mesh_);
+  else
+    Builder(*this).build();
 }
 
 bool MeshRayCaster::hit_triangle(std::int32_t index, const Eigen::Vector3d& origin,
@@ -215,6 +219,24 @@ bool MeshRayCaster::hit_triangle(std::int32_t index, const Eigen::Vector3d& orig
 std::optional<RayHit> MeshRayCaster::intersect(const Eigen::Vector3d& origin,
                                                const Eigen::Vector3d& direction,
                                                double t_max) const {
+  if (embree_) return embree_->intersect(origin, direction, t_max);
+  return intersect_own(origin, direction, t_max);
+}
+
+void MeshRayCaster::intersect_packet(const Eigen::Vector3d& origin,
+                                     const Eigen::Vector3d* directions, int count,
+                                     std::optional<RayHit>* hits) const {
+  if (embree_) {
+    embree_->intersect_packet(origin, directions, count, hits);
+    return;
+  }
+  for (int k = 0; k < count; ++k)
+    hits[k] = intersect_own(origin, directions[k], std::numeric_limits<double>::infinity());
+}
+
+std::optional<RayHit> MeshRayCaster::intersect_own(const Eigen::Vector3d& origin,
+                                                   const Eigen::Vector3d& direction,
+                                                   double t_max) const {
   RayHit best{t_max, kNoTriangle, 0, 0};
   const Eigen::Vector3d inverse = safe_inverse(direction);
   struct Pending {
@@ -266,101 +288,6 @@ std::optional<RayHit> MeshRayCaster::intersect_brute_force(const Eigen::Vector3d
     hit_triangle(static_cast<std::int32_t>(i), origin, direction, best);
   if (best.triangle == kNoTriangle) return std::nullopt;
   return best;
-}
-
-Eigen::Vector3d pixel_ray_direction(const CameraIntrinsics& camera, const CameraPose& pose, int x,
-                                    int y) {
-  const Eigen::Vector3d in_camera((x + 0.5 - camera.cx) / camera.fx,
-                                  (y + 0.5 - camera.cy) / camera.fy, 1.0);
-  return (pose.rotation() * in_camera).normalized();
-}
-
-namespace {
-
-class Shader {
- public:
-  Shader(const MeshRayCaster& caster, const RenderOptions& options)
-      : mesh_(caster.mesh()),
-        options_(options),
-        colored_(mesh_.vertex_colors.size() == mesh_.vertices.size()) {
-    normals_.reserve(mesh_.triangles.size());
-    for (const auto& t : mesh_.triangles) {
-      const Eigen::Vector3d& a = mesh_.vertices[static_cast<std::size_t>(t[0])];
-      Eigen::Vector3d n = (mesh_.vertices[static_cast<std::size_t>(t[1])] - a)
-                              .cross(mesh_.vertices[static_cast<std::size_t>(t[2])] - a);
-      if (n.squaredNorm() > 0) n.normalize();
-      normals_.push_back(n);
-    }
-  }
-
-  void shade(const RayHit& hit, const Eigen::Vector3d& direction, std::uint8_t* rgba) const {
-    Eigen::Vector3d n = normals_[static_cast<std::size_t>(hit.triangle)];
-    if (n.dot(direction) > 0) n = -n;  // the side the camera sees
-    const Eigen::Vector3d light = options_.lighting == Lighting::kHeadlight
-                                      ? Eigen::Vector3d(-direction)
-                                      : options_.light_direction;
-    const double intensity =
-        options_.ambient + (1 - options_.ambient) * std::max(0.0, n.dot(light));
-    const Eigen::Vector3f albedo = albedo_of(hit);
-    for (int c = 0; c < 3; ++c) rgba[c] = to_byte(intensity * albedo[c]);
-    rgba[3] = 255;
-  }
-
- private:
-  [[nodiscard]] Eigen::Vector3f albedo_of(const RayHit& hit) const {
-    if (!colored_) return options_.grey;
-    const auto& t = mesh_.triangles[static_cast<std::size_t>(hit.triangle)];
-    const auto w0 = static_cast<float>(1 - hit.u - hit.v);
-    const auto w1 = static_cast<float>(hit.u), w2 = static_cast<float>(hit.v);
-    return w0 * mesh_.vertex_colors[static_cast<std::size_t>(t[0])] +
-           w1 * mesh_.vertex_colors[static_cast<std::size_t>(t[1])] +
-           w2 * mesh_.vertex_colors[static_cast<std::size_t>(t[2])];
-  }
-
-  const TriangleMesh& mesh_;
-  const RenderOptions& options_;
-  bool colored_;
-  std::vector<Eigen::Vector3d> normals_;
-};
-
-}  // namespace
-
-RgbaImage render_image(const MeshRayCaster& caster, const CameraIntrinsics& camera,
-                       const CameraPose& pose, const RenderOptions& options) {
-  if (camera.width < 1 || camera.height < 1) throw InputError("the image size must be positive");
-  RenderOptions checked = options;
-  if (checked.lighting == Lighting::kFixed) {
-    if (!(checked.light_direction.norm() > 0)) throw InputError("the light direction is zero");
-    checked.light_direction.normalize();
-  }
-  RgbaImage image;
-  image.width = camera.width;
-  image.height = camera.height;
-  image.pixels.assign(
-      4 * static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), 0);
-  const Shader shader(caster, checked);
-  const Eigen::Vector3d origin = pose.position();
-  std::atomic<int> next_row{0};
-  const auto work = [&] {
-    for (int y = next_row++; y < camera.height; y = next_row++) {
-      std::uint8_t* row = image.pixels.data() +
-                          4 * static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width);
-      for (int x = 0; x < camera.width; ++x) {
-        const Eigen::Vector3d d = pixel_ray_direction(camera, pose, x, y);
-        if (const auto hit = caster.intersect(origin, d))
-          shader.shade(*hit, d, row + 4 * static_cast<std::size_t>(x));
-      }
-    }
-  };
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads =
-      std::min<unsigned>(options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware,
-                         static_cast<unsigned>(camera.height));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  return image;
 }
 
 }  // namespace osvp

@@ -7,11 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
 
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/mesh/mesh_file_guard.hpp"
+#include "instances/mesh/texture_image.hpp"
 
 namespace osvp {
 namespace {
@@ -28,6 +31,121 @@ bool all_meshes_have_colors(const aiScene& scene) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m)
     if (!scene.mMeshes[m]->HasVertexColors(0)) return false;
   return scene.mNumMeshes > 0;
+}
+
+// The diffuse texture of a material (glTF 2: the base colour), if it names one.
+std::optional<std::string> diffuse_texture_of(const aiMaterial& material) {
+  for (const aiTextureType type : {aiTextureType_DIFFUSE, aiTextureType_BASE_COLOR}) {
+    aiString name;
+    if (material.GetTextureCount(type) > 0 && material.GetTexture(type, 0, &name) == AI_SUCCESS &&
+        name.length > 0)
+      return std::string(name.C_Str());
+  }
+  return std::nullopt;
+}
+
+// The textures of a scene's materials, decoded once each; the first problem is kept as the
+// reason the mesh is not textured.
+class SceneTextures {
+ public:
+  SceneTextures(const aiScene& scene, const std::string& mesh_path)
+      : scene_(scene), directory_(std::filesystem::path(mesh_path).parent_path()) {}
+
+  // Index into textures() of mesh `m`'s texture, or nullopt with note() saying why not.
+  std::optional<std::int32_t> texture_of(const aiMesh& mesh) {
+    if (!mesh.HasTextureCoords(0)) return fail("a part has no texture coordinates");
+    if (mesh.mMaterialIndex >= scene_.mNumMaterials) return fail("a part has no material");
+    const auto name = diffuse_texture_of(*scene_.mMaterials[mesh.mMaterialIndex]);
+    if (!name) return fail("a part's material has no diffuse texture");
+    if (const auto it = index_.find(*name); it != index_.end()) return it->second;
+    std::optional<TextureImage> image = decode(*name);
+    if (!image) return std::nullopt;
+    const auto index = static_cast<std::int32_t>(textures_.size());
+    textures_.push_back(std::move(*image));
+    index_.emplace(*name, index);
+    return index;
+  }
+  [[nodiscard]] std::vector<TextureImage> take_textures() { return std::move(textures_); }
+  [[nodiscard]] const std::string& note() const { return note_; }
+
+ private:
+  std::nullopt_t fail(const std::string& why) {
+    if (note_.empty()) note_ = why;
+    return std::nullopt;
+  }
+
+  std::optional<TextureImage> decode(const std::string& name) {
+    std::vector<std::uint8_t> bytes;
+    std::string source = name;
+    if (const aiTexture* embedded = scene_.GetEmbeddedTexture(name.c_str())) {
+      source = "embedded texture " + name;
+      if (embedded->mHeight > 0) return raw_texels(*embedded, source);
+      const auto* data = reinterpret_cast<const std::uint8_t*>(embedded->pcData);
+      bytes.assign(data, data + embedded->mWidth);
+    } else {
+      std::string relative = name;
+      for (char& c : relative)
+        if (c == '\\') c = '/';  // Windows separators in OBJ materials
+      const std::filesystem::path file = directory_ / relative;
+      source = file.string();
+      try {
+        const std::string text = read_text_file(file.string());
+        bytes.assign(text.begin(), text.end());
+      } catch (const InputError&) {
+        return fail("texture " + name + " cannot be read");
+      }
+    }
+    switch (image_format_of(bytes.data(), bytes.size())) {
+      case ImageFormat::kPng:
+        break;
+      case ImageFormat::kJpeg:
+        return fail("texture " + name + " is JPEG (only PNG textures are decoded)");
+      case ImageFormat::kOther:
+        return fail("texture " + name + " is not PNG (only PNG textures are decoded)");
+    }
+    try {
+      return decode_png_texture(bytes.data(), bytes.size(), source);
+    } catch (const InputError& e) {
+      return fail(std::string("texture ") + name + ": " + e.what());
+    }
+  }
+
+  // An uncompressed embedded texture: BGRA texels, row 0 at the top.
+  static TextureImage raw_texels(const aiTexture& in, const std::string& source) {
+    TextureImage out;
+    out.width = static_cast<int>(in.mWidth);
+    out.height = static_cast<int>(in.mHeight);
+    out.source = source;
+    const std::size_t n = static_cast<std::size_t>(in.mWidth) * in.mHeight;
+    out.rgb.reserve(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      out.rgb.push_back(in.pcData[i].r);
+      out.rgb.push_back(in.pcData[i].g);
+      out.rgb.push_back(in.pcData[i].b);
+    }
+    return out;
+  }
+
+  const aiScene& scene_;
+  std::filesystem::path directory_;
+  std::vector<TextureImage> textures_;
+  std::map<std::string, std::int32_t> index_;
+  std::string note_;
+};
+
+// Per-corner texture coordinates of mesh `in`'s triangles (the faces append_mesh keeps).
+void append_corner_uvs(const aiMesh& in, std::int32_t texture, TriangleMesh& out) {
+  for (unsigned f = 0; f < in.mNumFaces; ++f) {
+    const aiFace& face = in.mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    std::array<Eigen::Vector2f, 3> uvs;
+    for (unsigned k = 0; k < 3; ++k) {
+      const aiVector3D& uv = in.mTextureCoords[0][face.mIndices[k]];
+      uvs[k] = Eigen::Vector2f(uv.x, uv.y);
+    }
+    out.corner_uvs.push_back(uvs);
+    out.triangle_textures.push_back(texture);
+  }
 }
 
 void append_mesh(const aiMesh& in, bool keep_colors, TriangleMesh& out, const std::string& path) {
@@ -70,6 +188,31 @@ std::string file_head(const std::string& path) {
   return head;
 }
 
+// Textures through the corner uvs if every part has a decodable diffuse texture; otherwise none,
+// with the reason in texture_note if any part has a texture.
+void add_textures(const aiScene& scene, const std::string& path, TriangleMesh& mesh) {
+  bool any = false;
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& part = *scene.mMeshes[m];
+    any = any || (part.mMaterialIndex < scene.mNumMaterials &&
+                  diffuse_texture_of(*scene.mMaterials[part.mMaterialIndex]));
+  }
+  if (!any) return;
+  SceneTextures textures(scene, path);
+  TriangleMesh uvs;  // only its corner_uvs and triangle_textures
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const auto texture = textures.texture_of(*scene.mMeshes[m]);
+    if (!texture) {
+      mesh.texture_note = textures.note();
+      return;
+    }
+    append_corner_uvs(*scene.mMeshes[m], *texture, uvs);
+  }
+  mesh.corner_uvs = std::move(uvs.corner_uvs);
+  mesh.triangle_textures = std::move(uvs.triangle_textures);
+  mesh.textures = textures.take_textures();
+}
+
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path) {
@@ -78,11 +221,11 @@ TriangleMesh load_mesh(const std::string& path) {
   if (counted_mesh_format(path, file_head(path)) != CountedMeshFormat::kNone)
     check_mesh_counts(path, read_text_file(path));
   Assimp::Importer importer;
-  // Only positions and colours are used; dropping the rest keeps big files cheap.
+  // Only positions, colours, texture coordinates and textures are used; dropping the rest keeps
+  // big files cheap.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS |
-                                  aiComponent_ANIMATIONS | aiComponent_TEXTURES |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_LIGHTS | aiComponent_CAMERAS);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices);
@@ -92,6 +235,7 @@ TriangleMesh load_mesh(const std::string& path) {
   TriangleMesh raw;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m)
     append_mesh(*scene->mMeshes[m], keep_colors, raw, path);
+  if (!keep_colors) add_textures(*scene, path, raw);
   TriangleMesh mesh = weld_and_clean(raw);
   if (mesh.triangles.empty())
     throw InputError(path, 0, "the mesh has no triangle of positive area");

@@ -5,7 +5,12 @@
 // (visibility is about the whole object, not its parts). Faces are triangulated; point and line
 // primitives and degenerate triangles (repeated or collinear vertices: zero area) are dropped,
 // because they have no surface to voxelize. Vertex colours of the first colour channel are kept
-// when every merged mesh has them.
+// when every merged mesh has them. Otherwise textures are kept when every merged mesh has
+// texture coordinates (channel 0) and a material whose diffuse (glTF 2: base colour) texture is
+// a PNG, embedded in the file or a file named relative to the mesh's directory: the corner uvs
+// and decoded images of triangle_mesh.hpp. A texture that cannot be used (JPEG, TGA, a missing
+// file, a part without one) never fails the load, which planning needs only the geometry of;
+// the mesh is then untextured and texture_note says why.
 #pragma once
 
 #include <string>
