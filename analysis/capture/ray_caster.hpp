@@ -9,7 +9,8 @@
 // Nearest hit, by one of two engines (RayEngine), which agree on every hit up to the rounding of
 // single precision (tests/capture_test.cpp compares them on many rays):
 //   kEmbree  Embree 3 (embree_scene.hpp), single precision, coherent packets of 4 x 4 pixels:
-//            the default, an order of magnitude faster (benchmarks/capture_benchmark.cpp);
+//            the default, 2.4 to 4 times faster per image than the own BVH, shading included,
+//            on the mug and the 12 public meshes (benchmarks/capture_benchmark.cpp);
 //   kOwnBvh  a bounding volume hierarchy over the triangles, built top-down with the surface
 //            area heuristic over 16 bins per axis (leaves of at most 4 triangles), traversed near
 //            child first; triangles are intersected two-sided with the Moeller-Trumbore test in
