@@ -12,6 +12,13 @@
 //                           synthetic_view_planning.hpp, 144 views, alpha 1-7, two betas each)
 //                           at 0.1 s against the same search run for 3 s with another seed; the
 //                           reference is the better of the two runs, not a proved optimum.
+//   --compare               instead: the search without and with Lagrangian pricing
+//                           (LocalSearchOptions::lagrangian_pricing) side by side in one run, at
+//                           --limits (default 2,10) seconds of thread CPU time and --seeds
+//                           (default 1-5): best, median, gap of the median to the best known,
+//                           median time to best, Lagrangian bound; a run stops early at a proved
+//                           optimum of known-optima.tsv (it cannot improve on it), or when the
+//                           search proves optimality itself.
 // Every result passes the independent checker (solve_checked). The search runs to the time
 // limit (or stops earlier when it proves optimality), so "time to best" is when the best was
 // found, on one run with the given seed.
@@ -37,6 +44,9 @@ struct Args {
   std::uint64_t seed = 1;
   std::string filter = ".*";
   bool standins = false;
+  bool compare = false;
+  std::vector<double> limits = {2.0, 10.0};
+  std::uint64_t first_seed = 1, last_seed = 5;
 };
 
 Args parse(int argc, char** argv) {
@@ -57,7 +67,25 @@ Args parse(int argc, char** argv) {
                            "only instances whose name matches (std::regex_match)");
   app.add_flag("--standins", args.standins,
                "instead: synthetic view-planning stand-ins at 0.1 s against 3 s with another seed");
+  app.add_flag("--compare", args.compare,
+               "instead: without and with Lagrangian pricing, side by side (thread CPU time)");
+  app.add_option("--limits", args.limits, "--compare: seconds of thread CPU time per run")
+      ->delimiter(',')
+      ->check(bench::positive_number())
+      ->capture_default_str();
+  std::string seeds = "1-5";
+  app.add_option("--seeds", seeds, "--compare: seeds LO-HI")->capture_default_str();
   bench::parse_command_line(app, argc, argv);
+  int lo = 0, hi = 0;
+  if (!bench::parse_alpha_range(seeds, lo, hi)) {
+    std::fprintf(stderr,
+                 "osvp_bench_local_search: error: --seeds must be LO-HI with 1 <= LO <= "
+                 "HI, not '%s'\n",
+                 seeds.c_str());
+    std::exit(2);
+  }
+  args.first_seed = static_cast<std::uint64_t>(lo);
+  args.last_seed = static_cast<std::uint64_t>(hi);
   if (weighted->count() > 0 && unicost->count() == 0) args.unicost_limit = args.weighted_limit;
   return args;
 }
@@ -163,11 +191,74 @@ void standin_table(const Args& args) {
   std::printf("\n0.1 s reached the better of both runs on %d of %d stand-ins\n", reached, total);
 }
 
+struct CompareRow {
+  double best = NAN, median = NAN, median_seconds_to_best = NAN, bound = NAN;
+  int at_best_known = 0;
+};
+
+CompareRow compare_runs(const Instance& in, const bench::KnownOptimum& k, double limit,
+                        bool pricing, const Args& args) {
+  LocalSearchOptions defaults;
+  defaults.clock = LocalSearchClock::kThreadCpu;
+  defaults.lagrangian_pricing = pricing;
+  if (k.proven) defaults.target_objective = k.best;
+  LocalSearchBackend backend(defaults);
+  std::vector<double> found, to_best, bounds;
+  CompareRow row;
+  for (std::uint64_t seed = args.first_seed; seed <= args.last_seed; ++seed) {
+    SolverOptions options;
+    options.seed = seed;
+    options.time_limit_seconds = limit;
+    const Solution s = solve_checked(backend, in, options);
+    const double objective = has_solution(s.status) ? s.objective : INFINITY;
+    found.push_back(objective);
+    to_best.push_back(s.statistic("seconds_to_best"));
+    bounds.push_back(s.lower_bound);
+    row.at_best_known += objective <= k.best + 1e-9;
+  }
+  row.best = *std::min_element(found.begin(), found.end());
+  row.median = bench::median(found);
+  row.median_seconds_to_best = bench::median(to_best);
+  row.bound = *std::max_element(bounds.begin(), bounds.end());
+  return row;
+}
+
+void compare_table(const Args& args) {
+  const std::regex pattern(args.filter);
+  std::printf(
+      "local search without (base) and with Lagrangian pricing (priced), thread CPU time "
+      "limits, seeds %llu-%llu; a run stops at a proved optimum\n\n",
+      static_cast<unsigned long long>(args.first_seed),
+      static_cast<unsigned long long>(args.last_seed));
+  std::printf(
+      "| instance | best known | limit s | method | best | median | median gap %% | "
+      "at best known | median time to best s | lower bound |\n");
+  std::printf("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n");
+  const std::size_t seeds = args.last_seed - args.first_seed + 1;
+  for (const auto& k : bench::known_optima()) {
+    if (!std::regex_match(k.name, pattern)) continue;
+    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    for (double limit : args.limits) {
+      for (const bool pricing : {false, true}) {
+        const CompareRow r = compare_runs(in, k, limit, pricing, args);
+        std::printf("| %s | %.0f%s | %.3g | %s | %.0f | %.1f | %.2f | %d/%zu | %.3f | %.1f |\n",
+                    k.name.c_str(), k.best, k.proven ? "" : " (BKS)", limit,
+                    pricing ? "priced" : "base", r.best, r.median,
+                    100.0 * (r.median - k.best) / k.best, r.at_best_known, seeds,
+                    r.median_seconds_to_best, r.bound);
+        std::fflush(stdout);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  if (args.standins) {
+  if (args.compare) {
+    compare_table(args);
+  } else if (args.standins) {
     standin_table(args);
   } else {
     known_optima_table(args);

@@ -3,10 +3,12 @@ add_library(osvp_solvers STATIC
   backend.cpp
   branch_and_bound.cpp
   cbc_backend.cpp
+  column_core.cpp
   cover_state.cpp
   greedy.cpp
   lp/covering_lp.cpp
   lp/dual_simplex.cpp
+  lagrangian.cpp
   local_search.cpp
   solution.cpp
   lp/lp_ipopt.cpp

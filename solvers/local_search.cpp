@@ -7,10 +7,12 @@
 
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
+#include "solvers/column_core.hpp"
 #include "solvers/cover_state.hpp"
 #include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/indexed_heap.hpp"
+#include "solvers/lagrangian.hpp"
 #include "solvers/search_run.hpp"
 #include "solvers/swap_search.hpp"
 
@@ -275,6 +277,151 @@ class WeightedSearch : SearchRun {
   IndexedHeap<RemovalKey, BetterRemoval> removals_;  // selected non-fixed columns
 };
 
+// Lagrangian pricing before the row-weighting search (see the header comment): a bound, and on
+// models with many columns per row rounds of search on a core, re-priced between rounds.
+class PricedSearch {
+ public:
+  PricedSearch(const Instance& instance, const LocalSearchOptions& options)
+      : in_(instance), options_(options), clock_(options) {}
+
+  LocalSearchResult run(std::span<const ColumnIndex> start) {
+    CoverState state(in_);
+    state.assign(start);
+    const GreedyResult greedy = complete_greedily(state);
+    LagrangianOptions lagrangian;
+    if (greedy.feasible) lagrangian.upper_bound = greedy.cost;
+    lagrangian.max_iterations = first_iterations();
+    lagrangian.initial_step = kFirstStep;
+    LagrangianResult prices = optimize_lagrangian(in_, lagrangian);
+    lower_bound_ = std::max(options_.lower_bound, prices.lower_bound);
+    const CoreOptions core_options;
+    std::vector<ColumnIndex> columns =
+        select_core_columns(in_, prices.reduced_costs, greedy.columns, core_options);
+    if (in_.num_columns() < kCoreMinColumnsPerRow * in_.num_rows() ||
+        2 * columns.size() > static_cast<std::size_t>(in_.num_columns())) {
+      LocalSearchOptions sub = remaining_options();
+      WeightedSearch search(in_, sub);
+      return shifted(search.run(start));
+    }
+    LocalSearchResult total;
+    total.start_cost = greedy.feasible ? greedy.cost : total.start_cost;
+    if (greedy.feasible) {
+      total.feasible = true;
+      total.cost = greedy.cost;
+      total.columns = greedy.columns;
+      total.move_of_best = 0;
+      total.seconds_to_best = clock_.elapsed();
+    }
+    for (std::int32_t round = 0;; ++round) {
+      if (options_.verbosity >= 1)
+        std::fprintf(stderr,
+                     "local-search: round %d, Lagrangian %.6g after %d steps, core %zu of %d "
+                     "columns (%.3f s)\n",
+                     round, prices.value, prices.iterations, columns.size(), in_.num_columns(),
+                     clock_.elapsed());
+      const ColumnCore core = restrict_to_columns(in_, std::move(columns));
+      const LocalSearchResult r = search_core(core, total, round);
+      if (r.stop_reason != "stalled") {
+        total.stop_reason = r.stop_reason;
+        break;
+      }
+      lagrangian.upper_bound = total.cost;
+      lagrangian.start = &prices.multipliers;
+      lagrangian.max_iterations = kRepriceIterations;
+      lagrangian.initial_step = kRepriceStep;
+      prices = optimize_lagrangian(in_, lagrangian);
+      lower_bound_ = std::max(lower_bound_, prices.lower_bound);
+      columns = select_core_columns(in_, prices.reduced_costs, total.columns, core_options);
+    }
+    // The search proves optimality of a core model only; the bound is the original's.
+    total.proved_optimal =
+        total.feasible && total.cost <= lower_bound_ + 1e-9 * std::max(1.0, total.cost);
+    total.lower_bound = total.proved_optimal ? total.cost : std::max(lower_bound_, 0.0);
+    if (total.stop_reason == "optimal" && !total.proved_optimal)
+      total.stop_reason = "core exhausted";
+    if (!total.feasible) total.message = "no solution found within the limits";
+    total.seconds = clock_.elapsed();
+    std::sort(total.columns.begin(), total.columns.end());
+    return total;
+  }
+
+ private:
+  // Pricing work in nonzeros visited: a few hundred subgradient steps on rail507.
+  static constexpr std::int64_t kLagrangianWork = 200'000'000;
+  // The first pricing starts with large steps (on rail507, 600 steps from lambda 5 reach 170.6,
+  // 1000 from lambda 1 169.1, against the LP bound 172.1); re-pricing after a round starts from
+  // the multipliers it had, with small steps, and the new best as the target.
+  static constexpr double kFirstStep = 5.0;
+  // The core pays where rows have many columns (rail507: 124 per row, core 2 % of the columns,
+  // flips 30 times cheaper); the OR-Library sets with at most 10 per row are searched whole.
+  static constexpr std::int32_t kCoreMinColumnsPerRow = 20;
+  static constexpr std::int32_t kRepriceIterations = 100;
+  static constexpr double kRepriceStep = 0.5;
+  static constexpr std::int64_t kStallMoves = 50'000;  // moves without a new best end a round
+
+  std::int32_t first_iterations() const {
+    if (options_.lagrangian_iterations > 0) return options_.lagrangian_iterations;
+    return static_cast<std::int32_t>(std::clamp<std::int64_t>(
+        kLagrangianWork / std::max<std::int64_t>(1, in_.matrix.num_nonzeros()), 20, 1000));
+  }
+
+  // The options for a search that starts now: what is left of the time and the move budget.
+  LocalSearchOptions remaining_options() const {
+    LocalSearchOptions sub = options_;
+    sub.lower_bound = lower_bound_;
+    sub.time_limit_seconds = options_.time_limit_seconds - clock_.elapsed();
+    if (options_.move_budget >= 0)
+      sub.move_budget = std::max<std::int64_t>(0, options_.move_budget - moves_);
+    return sub;
+  }
+
+  // One round: the search on the core from the best selection, its moves and best folded into
+  // `total`.
+  LocalSearchResult search_core(const ColumnCore& core, LocalSearchResult& total,
+                                std::int32_t round) {
+    std::vector<ColumnIndex> core_start;
+    std::size_t k = 0;
+    std::vector<ColumnIndex> best = total.columns;
+    std::sort(best.begin(), best.end());
+    for (ColumnIndex j : best) {  // every best column is in the core (kept)
+      while (core.original[k] < j) ++k;
+      core_start.push_back(ColumnIndex(static_cast<std::int32_t>(k)));
+    }
+    LocalSearchOptions sub = remaining_options();
+    sub.stall_moves = kStallMoves;
+    sub.seed = options_.seed + static_cast<std::uint64_t>(round);
+    const double before = clock_.elapsed();
+    WeightedSearch search(core.model, sub);
+    const LocalSearchResult r = search.run(core_start);
+    total.flips += r.flips;
+    if (r.feasible && (!total.feasible || r.cost < total.cost - 1e-9 * std::max(1.0, r.cost))) {
+      total.feasible = true;
+      total.cost = r.cost;
+      total.columns.clear();
+      for (ColumnIndex j : r.columns) total.columns.push_back(core.to_original(j));
+      total.move_of_best = moves_ + r.move_of_best;
+      total.seconds_to_best = before + r.seconds_to_best;
+    }
+    moves_ += r.moves;
+    total.moves = moves_;
+    return r;
+  }
+
+  // The times of a search that started after pricing, measured from the start of pricing.
+  LocalSearchResult shifted(LocalSearchResult r) const {
+    const double before = clock_.elapsed() - r.seconds;
+    r.seconds += before;
+    r.seconds_to_best += before;
+    return r;
+  }
+
+  const Instance& in_;
+  const LocalSearchOptions& options_;
+  local_search_detail::SearchClock clock_;
+  double lower_bound_ = 0.0;
+  std::int64_t moves_ = 0;
+};
+
 }  // namespace
 
 bool uses_swap_search(const Instance& instance, LocalSearchMethod method) {
@@ -298,6 +445,7 @@ LocalSearchResult improve_by_local_search(const Instance& instance,
                        " is out of range (instance " + instance.name + " has " +
                        std::to_string(instance.num_columns()) + " columns)");
   if (uses_swap_search(instance, options.method)) return run_swap_search(instance, start, options);
+  if (options.lagrangian_pricing) return PricedSearch(instance, options).run(start);
   WeightedSearch search(instance, options);
   return search.run(start);
 }
@@ -333,7 +481,9 @@ Solution LocalSearchBackend::solve(const Instance& model, const SolverOptions& o
                {"move_budget", std::to_string(options.move_budget)},
                {"time_limit_seconds", std::to_string(options.time_limit_seconds)},
                {"initial_solution", options.initial_solution ? "given" : "greedy"},
-               {"method", uses_swap_search(model, ls.method) ? "swap" : "row-weighting"}};
+               {"method", uses_swap_search(model, ls.method) ? "swap" : "row-weighting"},
+               {"lagrangian_pricing",
+                !uses_swap_search(model, ls.method) && ls.lagrangian_pricing ? "true" : "false"}};
   s.set_statistic("moves", static_cast<double>(r.moves));
   s.set_statistic("flips", static_cast<double>(r.flips));
   s.set_statistic("moves_per_second",

@@ -41,11 +41,22 @@
 // the clock only decides when to stop (checked every 256 moves), so with a move budget the result
 // is the same bits on every run.
 //
-// Why not Yagiura-Kishida-Ibaraki's 3-flip search or Caprara-Fischetti-Toth's Lagrangian
-// heuristic: both are stronger on large weighted instances, but they are built around
-// coverage rows only (3-flip neighbourhood lists and Lagrangian reduced costs ignore the conflict
-// pairs), while row/conflict weighting treats both constraint kinds alike at O(1) move
-// evaluation, and on the small dense view-planning instances speed per move is what counts.
+// Lagrangian pricing (lagrangian_pricing, on by default; row weighting only, the swap search of
+// view planning is unchanged): before the search, subgradient optimization of the multipliers
+// of the coverage rows (solvers/lagrangian.hpp, Caprara-Fischetti-Toth's step rule, the greedy
+// start's cost as target) gives a valid lower bound, reported in the result; the search stops as
+// proved optimal when its best reaches it. On models with at least 20 columns per row (rail507:
+// 124) the search then runs in rounds on a core (solvers/column_core.hpp: per row the 5 columns
+// of least reduced cost, and up to 5 x rows columns of reduced cost < 0.1, plus the best
+// selection), each round from the best selection with the seed + round, ended after 50000 moves
+// without a new best; between rounds the multipliers are re-optimized from where they were with
+// the new best as target, which tightens the bound and renews the core. A core flip touches
+// rows of core columns only (on rail507 about 30 columns a row instead of 750). Measured on
+// rail507 (thread CPU time, seeds 1-5): median 180 at 2 s and 177 at 10 s without pricing, 175
+// at 2 s with it. Column fixing in rounds (a random 10-70 % of the best selection fixed) made
+// rail507 worse (median 176 against 175 at 5 s, 3 seeds) and is not used. The conflicts are not
+// priced (the bound drops them, which keeps it valid).
+//
 #pragma once
 
 #include <atomic>
@@ -76,12 +87,20 @@ struct LocalSearchOptions {
   double time_limit_seconds = std::numeric_limits<double>::infinity();
   LocalSearchClock clock = LocalSearchClock::kWall;
   std::int64_t move_budget = -1;  // < 0: no budget
+  std::int64_t stall_moves = -1;  // > 0: stop ("stalled") after this many moves without a new best
   std::uint64_t seed = 1;
   const std::atomic<bool>* interrupt = nullptr;
   // Stop as soon as a feasible selection of at most this cost is found (e.g. a proved bound).
   double target_objective = -std::numeric_limits<double>::infinity();
   int verbosity = 0;  // 2: every improvement on stderr
   LocalSearchMethod method = LocalSearchMethod::kAuto;
+  // Row weighting only: Lagrangian pricing first (see the header comment); false runs the search
+  // alone, as before pricing existed.
+  bool lagrangian_pricing = true;
+  std::int32_t lagrangian_iterations = 0;  // subgradient steps; 0: by the model's size
+  // A valid lower bound on the optimum known to the caller: reported, and the search stops as
+  // proved optimal when its best reaches it.
+  double lower_bound = 0.0;
   // > 0: every this many moves, recompute the incremental state (CoverState and the swap search's
   // pair interactions) from scratch and throw std::logic_error on a difference. The full check
   // costs far more than a move, so only debug builds do it by default; tests set it to 1.
@@ -97,8 +116,9 @@ struct LocalSearchResult {
   std::vector<ColumnIndex> columns;  // best selection found, sorted
   double cost = std::numeric_limits<double>::infinity();
   double start_cost = std::numeric_limits<double>::infinity();  // after the greedy completion
-  // A valid lower bound on the optimum: the cost of the fixed columns, or `cost` when the search
-  // proved optimality (only fixed columns selected, or no column fits under the best cost).
+  // A valid lower bound on the optimum: the larger of the cost of the fixed columns and the
+  // Lagrangian bound (with pricing), or `cost` when the search proved optimality (it reached that
+  // bound, only fixed columns are selected, or no column fits under the best cost).
   double lower_bound = 0.0;
   bool proved_optimal = false;
   std::int64_t moves = 0;

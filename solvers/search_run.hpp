@@ -61,7 +61,8 @@ class SearchRun {
         state_(instance),
         rng_(options.seed),
         fixed_(static_cast<std::size_t>(instance.num_columns()), 0),
-        forbidden_(static_cast<std::size_t>(instance.num_columns()), 0) {
+        forbidden_(static_cast<std::size_t>(instance.num_columns()), 0),
+        lower_bound_(options.lower_bound) {
     for (ColumnIndex j : in_.fixed_columns) {
       fixed_[j] = 1;
       fixed_cost_ += in_.cost[j];
@@ -73,8 +74,15 @@ class SearchRun {
   // True when the search must stop; the clock is read every `clock_interval` moves only.
   bool stopped(std::int64_t clock_interval) {
     if (!stop_reason_.empty()) return true;
+    if (best_ && best_cost_ <= lower_bound_ + tolerance_) {
+      proved_optimal_ = true;
+      return stop("optimal");
+    }
     if (best_ && best_cost_ <= options_.target_objective) return stop("target");
     if (options_.move_budget >= 0 && moves_ >= options_.move_budget) return stop("move budget");
+    if (options_.stall_moves > 0 &&
+        moves_ - std::max<std::int64_t>(0, move_of_best_) >= options_.stall_moves)
+      return stop("stalled");
     if (moves_ % clock_interval == 0) {
       if (clock_.interrupted()) return stop("interrupted");
       if (clock_.expired()) return stop("time limit");
@@ -134,7 +142,7 @@ class SearchRun {
     r.seconds = clock_.elapsed();
     r.stop_reason = stop_reason_;
     r.start_cost = start_cost_;
-    r.lower_bound = fixed_cost_;
+    r.lower_bound = std::max(fixed_cost_, lower_bound_);
     if (best_) {
       r.columns = best_columns_;
       std::sort(r.columns.begin(), r.columns.end());
@@ -142,7 +150,7 @@ class SearchRun {
       for (ColumnIndex j : r.columns) r.cost += in_.cost[j];
       r.move_of_best = move_of_best_;
       r.seconds_to_best = seconds_to_best_;
-      r.proved_optimal = proved_optimal_ || r.cost <= fixed_cost_;
+      r.proved_optimal = proved_optimal_ || r.cost <= r.lower_bound + tolerance_;
       if (r.proved_optimal) r.lower_bound = r.cost;
     } else {
       r.message = message_.empty() ? "no solution found within the limits" : message_;
@@ -158,6 +166,9 @@ class SearchRun {
   ColumnVector<std::uint8_t> fixed_;
   ColumnVector<std::uint8_t> forbidden_;  // conflicts with a fixed column: never added
   double fixed_cost_ = 0.0;
+  // A valid lower bound on the optimum of the model searched (Lagrangian, from the caller); the
+  // search stops as proved optimal when the best reaches it.
+  double lower_bound_ = 0.0;
   std::int64_t moves_ = 0;
   std::int64_t flips_ = 0;
   bool best_ = false;

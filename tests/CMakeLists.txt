@@ -23,6 +23,7 @@ add_executable(osvp_tests
   views_test.cpp
   visibility_test.cpp
   voxels_test.cpp
+  lagrangian_test.cpp
   local_search_test.cpp
   capture_test.cpp
   degradation_test.cpp

@@ -359,6 +359,37 @@ TEST(LocalSearch, IncrementalStateEqualsARecomputationAfterEveryMove) {
   EXPECT_GE(full_runs, 24);  // most runs really search the whole budget
 }
 
+// Many columns per row (as rail507): Lagrangian pricing restricts the search to a core in rounds.
+// The result passes the checker, matches the exact back end's proved optimum, reports a
+// Lagrangian bound between the LP-free trivial bound 0 and that optimum, and is the same bits for
+// the same seed and move budget. Without pricing the bound stays 0.
+TEST(LocalSearch, PricedSearchOnACoreReachesTheExactOptimumWithAValidBound) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Instance in = testing::random_instance(
+        seed,
+        {.rows = 12, .columns = 400, .density = 0.05, .max_demand = 1, .conflicts = 0, .fixed = 0});
+    BranchAndBoundBackend exact;
+    const Solution opt = solve_checked(exact, in, {});
+    ASSERT_EQ(opt.status, SolveStatus::kOptimal) << in.name;
+    LocalSearchOptions o;
+    o.move_budget = 150000;
+    o.seed = seed;
+    const LocalSearchResult r = improve_by_local_search(in, {}, o);
+    ASSERT_TRUE(r.feasible) << in.name;
+    EXPECT_TRUE(check_selection(in, r.columns).ok) << in.name;
+    EXPECT_EQ(r.cost, opt.objective) << in.name;
+    EXPECT_GT(r.lower_bound, 0.0) << in.name;
+    EXPECT_LE(r.lower_bound, opt.objective) << in.name;
+    EXPECT_EQ(r.proved_optimal, r.lower_bound == r.cost) << in.name;
+    const LocalSearchResult again = improve_by_local_search(in, {}, o);
+    EXPECT_EQ(again.columns, r.columns) << in.name;
+    EXPECT_EQ(again.moves, r.moves) << in.name;
+    EXPECT_EQ(again.flips, r.flips) << in.name;
+    o.lagrangian_pricing = false;
+    EXPECT_EQ(improve_by_local_search(in, {}, o).lower_bound, 0.0) << in.name;
+  }
+}
+
 TEST(LocalSearch, SameSeedAndMoveBudgetGiveTheSameBits) {
   const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
   const Instance vp = testing::view_planning_stand_in({.seed = 3, .alpha = 3, .beta = 1.8});
