@@ -182,12 +182,24 @@ TEST(LocalSearch, FindsTheOptimumWhereGreedyErs) {
   in.cost = ColumnVector<double>{4, 2, 2, 1};
   LocalSearchBackend ls;
   const Solution s = solve_checked(ls, in, budget(200));
-  ASSERT_EQ(s.status, SolveStatus::kFeasible);
+  // The LP bound is 4, and so is the Lagrangian one: the search stops at {B, C}, proved optimal.
+  ASSERT_EQ(s.status, SolveStatus::kOptimal);
   EXPECT_EQ(s.objective, 4.0);
+  EXPECT_EQ(s.lower_bound, 4.0);
+  EXPECT_EQ(s.message, "optimal");
   EXPECT_EQ(s.columns, (std::vector<ColumnIndex>{ColumnIndex(1), ColumnIndex(2)}));
   EXPECT_EQ(s.statistic("start_objective"), 5.0);
   EXPECT_GT(s.statistic("move_of_best"), 0.0);
-  EXPECT_EQ(s.statistic("moves"), 200.0);
+  EXPECT_LT(s.statistic("moves"), 200.0);
+  // Without pricing the search has no bound and uses the whole budget.
+  LocalSearchOptions unpriced;
+  unpriced.lagrangian_pricing = false;
+  LocalSearchBackend plain(unpriced);
+  const Solution t = solve_checked(plain, in, budget(200));
+  ASSERT_EQ(t.status, SolveStatus::kFeasible);
+  EXPECT_EQ(t.objective, 4.0);
+  EXPECT_EQ(t.lower_bound, 0.0);
+  EXPECT_EQ(t.statistic("moves"), 200.0);
 }
 
 TEST(LocalSearch, SolvesTheMultiCoverInstanceWithConflictsThatGreedyCannot) {
@@ -442,7 +454,10 @@ TEST(LocalSearch, StartsFromTheInitialSolution) {
 
 TEST(LocalSearch, StopsOnTheTimeLimitAndOnInterrupt) {
   const Instance in = read_instance(testing::shared_path("benchmarks/orlib/scp41.txt"));
-  LocalSearchBackend ls;
+  // Without pricing: with it, the search proves scp41 optimal (bound 429) before the limit.
+  LocalSearchOptions unpriced;
+  unpriced.lagrangian_pricing = false;
+  LocalSearchBackend ls(unpriced);
   SolverOptions o;
   o.time_limit_seconds = 0.2;
   const Solution s = solve_checked(ls, in, o);
@@ -479,7 +494,9 @@ TEST(LocalSearch, CommandLineMoveBudgetIsDeterministic) {
   };
   const nlohmann::json a = run(3), b = run(3);
   EXPECT_EQ(a["columns"], b["columns"]);
-  EXPECT_EQ(a["statistics"]["moves"], 4000.0);
+  // The search reaches the optimum 429 and the Lagrangian bound 429 within the budget: it stops.
+  EXPECT_LE(a["statistics"]["moves"].get<double>(), 4000.0);
+  EXPECT_EQ(a["statistics"]["moves"], b["statistics"]["moves"]);
   EXPECT_EQ(a["statistics"]["move_of_best"], b["statistics"]["move_of_best"]);
   EXPECT_EQ(a["statistics"]["flips"], b["statistics"]["flips"]);
   EXPECT_EQ(a["options"]["move_budget"], "4000");
