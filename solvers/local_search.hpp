@@ -53,9 +53,10 @@
 // the new best as target, which tightens the bound and renews the core. A core flip touches
 // rows of core columns only (on rail507 about 30 columns a row instead of 750). Measured on
 // rail507 (thread CPU time, seeds 1-5): median 180 at 2 s and 177 at 10 s without pricing, 175
-// at 2 s with it. Column fixing in rounds (a random 10-70 % of the best selection fixed) made
-// rail507 worse (median 176 against 175 at 5 s, 3 seeds) and is not used. The conflicts are not
-// priced (the bound drops them, which keeps it valid).
+// at 2 s and at 10 s with it (the optimum 174 is not reached; bound 172). Column fixing in rounds
+// (a random 10-70 % of the best selection fixed) made rail507 worse (median 176 against 175 at 5 s,
+// 3 seeds) and is not used. The conflicts are not priced (the bound drops them, which keeps it
+// valid).
 //
 #pragma once
 
