@@ -2,7 +2,8 @@
 function(osvp_benchmark name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE osvp_analysis CLI11::CLI11)
-  target_compile_definitions(${name} PRIVATE OSVP_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  target_compile_definitions(${name} PRIVATE OSVP_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+                                                    OSVP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 osvp_benchmark(osvp_bench_greedy greedy_benchmark.cpp)

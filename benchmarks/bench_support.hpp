@@ -65,25 +65,32 @@ struct MeshEntry {
   std::string name, file;
 };
 
-// The public meshes of meshes.tsv, as files in `cache`.
+// The mesh tables of scripts/fetch-meshes.sh: the shared one and the repository's hard meshes.
+inline std::vector<std::string> mesh_tables() {
+  return {shared_dir() + "/benchmarks/meshes.tsv",
+          std::string(OSVP_SOURCE_DIR) + "/benchmarks/meshes-hard.tsv"};
+}
+
+// The public meshes of the mesh tables, as files in `cache`, in table order.
 inline std::vector<MeshEntry> mesh_table(const std::string& cache) {
-  std::ifstream in(shared_dir() + "/benchmarks/meshes.tsv");
-  if (!in) {
-    std::fprintf(stderr, "cannot open %s/benchmarks/meshes.tsv (set OSVP_SHARED)\n",
-                 shared_dir().c_str());
-    std::exit(1);
-  }
   std::vector<MeshEntry> out;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string name, package, path;
-    std::getline(ss, name, '\t');
-    std::getline(ss, package, '\t');
-    std::getline(ss, path, '\t');
-    if (name.empty()) continue;
-    out.push_back({name, cache + "/" + name + path.substr(path.rfind('.'))});
+  for (const std::string& table : mesh_tables()) {
+    std::ifstream in(table);
+    if (!in) {
+      std::fprintf(stderr, "cannot open %s (set OSVP_SHARED)\n", table.c_str());
+      std::exit(1);
+    }
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream ss(line);
+      std::string name, package, path;
+      std::getline(ss, name, '\t');
+      std::getline(ss, package, '\t');
+      std::getline(ss, path, '\t');
+      if (name.empty()) continue;
+      out.push_back({name, cache + "/" + name + path.substr(path.rfind('.'))});
+    }
   }
   return out;
 }

@@ -1,9 +1,10 @@
 #!/bin/sh
 # Obtains the public meshes listed in meshes.tsv from their Debian packages and caches them.
 #
-#   scripts/fetch-meshes.sh [MESHES_TSV]
+#   scripts/fetch-meshes.sh [MESHES_TSV ...]
 #
-# MESHES_TSV defaults to ../shared/benchmarks/meshes.tsv beside the repository root. Each row
+# The tables default to ../shared/benchmarks/meshes.tsv beside the repository root and the
+# repository's benchmarks/meshes-hard.tsv (thin parts, deep concavities, genus > 0). Each row
 # names a Debian package and a path inside it; a path "ARCHIVE:MEMBER" is a member of a tarball
 # inside the package. The script downloads each package once (apt-get download, no root needed),
 # unpacks it with dpkg -x in a temporary directory, extracts the mesh, checks its sha256 against
@@ -15,7 +16,9 @@
 set -eu
 
 repo_root=$(cd "$(dirname "$0")/.." && pwd)
-table=${1:-"$repo_root/../shared/benchmarks/meshes.tsv"}
+if [ "$#" -eq 0 ]; then
+  set -- "$repo_root/../shared/benchmarks/meshes.tsv" "$repo_root/benchmarks/meshes-hard.tsv"
+fi
 cache=${OSVP_MESH_CACHE:-"${XDG_CACHE_HOME:-$HOME/.cache}/osvp/meshes"}
 
 fail() {
@@ -23,7 +26,9 @@ fail() {
   exit 1
 }
 
-[ -r "$table" ] || fail "$table: cannot read the mesh table"
+for table in "$@"; do
+  [ -r "$table" ] || fail "$table: cannot read the mesh table"
+done
 for tool in apt-get dpkg tar sha256sum awk; do
   command -v "$tool" >/dev/null 2>&1 || fail "$tool is required"
 done
@@ -49,42 +54,44 @@ unpack_package() {
   echo "$dir"
 }
 
-line_number=0
 fetched=0
 kept=0
-while IFS="$(printf '\t')" read -r name package path sha256 notes || [ -n "${name:-}" ]; do
-  line_number=$((line_number + 1))
-  [ "$line_number" -eq 1 ] && continue  # header
-  [ -n "$name" ] || continue
-  [ -n "$package" ] && [ -n "$path" ] && [ -n "$sha256" ] ||
-    fail "$table:$line_number: expected name, package, path and sha256"
-  member=${path#*:}
-  extension=${member##*.}
-  target="$cache/$name.$extension"
-  if [ -f "$target" ] && [ "$(hash_of "$target")" = "$sha256" ]; then
-    kept=$((kept + 1))
-    continue
-  fi
-  root=$(unpack_package "$package")
-  case "$path" in
-    *:*)
-      archive="$root/${path%%:*}"
-      [ -f "$archive" ] || fail "$table:$line_number: $package has no ${path%%:*}"
-      mkdir -p "$work/extract/$name"
-      tar -xf "$archive" -C "$work/extract/$name" "$member" 2>"$work/tar.log" ||
-        fail "$table:$line_number: $member is not in ${path%%:*}: $(tail -n 1 "$work/tar.log")"
-      source="$work/extract/$name/$member"
-      ;;
-    *)
-      source="$root/$path"
-      ;;
-  esac
-  [ -f "$source" ] || fail "$table:$line_number: $package has no $path"
-  actual=$(hash_of "$source")
-  [ "$actual" = "$sha256" ] || fail "$table:$line_number: $name has sha256 $actual, expected $sha256"
-  cp "$source" "$target.tmp.$$" && mv "$target.tmp.$$" "$target" || fail "$target: cannot write"
-  fetched=$((fetched + 1))
-done <"$table"
+for table in "$@"; do
+  line_number=0
+  while IFS="$(printf '\t')" read -r name package path sha256 notes || [ -n "${name:-}" ]; do
+    line_number=$((line_number + 1))
+    [ "$line_number" -eq 1 ] && continue  # header
+    [ -n "$name" ] || continue
+    [ -n "$package" ] && [ -n "$path" ] && [ -n "$sha256" ] ||
+      fail "$table:$line_number: expected name, package, path and sha256"
+    member=${path#*:}
+    extension=${member##*.}
+    target="$cache/$name.$extension"
+    if [ -f "$target" ] && [ "$(hash_of "$target")" = "$sha256" ]; then
+      kept=$((kept + 1))
+      continue
+    fi
+    root=$(unpack_package "$package")
+    case "$path" in
+      *:*)
+        archive="$root/${path%%:*}"
+        [ -f "$archive" ] || fail "$table:$line_number: $package has no ${path%%:*}"
+        mkdir -p "$work/extract/$name"
+        tar -xf "$archive" -C "$work/extract/$name" "$member" 2>"$work/tar.log" ||
+          fail "$table:$line_number: $member is not in ${path%%:*}: $(tail -n 1 "$work/tar.log")"
+        source="$work/extract/$name/$member"
+        ;;
+      *)
+        source="$root/$path"
+        ;;
+    esac
+    [ -f "$source" ] || fail "$table:$line_number: $package has no $path"
+    actual=$(hash_of "$source")
+    [ "$actual" = "$sha256" ] || fail "$table:$line_number: $name has sha256 $actual, expected $sha256"
+    cp "$source" "$target.tmp.$$" && mv "$target.tmp.$$" "$target" || fail "$target: cannot write"
+    fetched=$((fetched + 1))
+  done <"$table"
+done
 
 echo "fetch-meshes: $fetched fetched, $kept already cached" >&2
 echo "$cache"
