@@ -8,11 +8,22 @@
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "solvers/deadline.hpp"
+#include "solvers/local_search.hpp"
 
 namespace osvp {
 
 std::string beta_search_mode_name(BetaSearchMode mode) {
   return mode == BetaSearchMode::kPaperGrid ? "grid" : "exact";
+}
+
+std::string beta_probe_order_name(BetaProbeOrder order) {
+  return order == BetaProbeOrder::kBisect ? "bisect" : "carry";
+}
+
+std::optional<BetaProbeOrder> beta_probe_order_from_name(const std::string& name) {
+  if (name == "bisect") return BetaProbeOrder::kBisect;
+  if (name == "carry") return BetaProbeOrder::kCarry;
+  return std::nullopt;
 }
 
 std::vector<double> beta_candidates(BetaSearchMode mode,
@@ -61,26 +72,37 @@ ProbeOutcome run_probe(const Instance& raw, FormulationOptions options, double b
 
 }  // namespace
 
-BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base, Backend& backend,
-                             const SolverOptions& solver_options,
-                             const BetaSearchOptions& options) {
-  if (raw.view_positions.empty())
-    throw InputError("instance " + raw.name +
-                     " has no view positions: the beta search needs view geometry");
-  const Deadline clock(options.total_time_limit_seconds, solver_options.interrupt);
-  BetaSearchResult result;
-  result.heuristic = !backend.is_exact();
-  const std::vector<double> candidates = beta_candidates(options.mode, raw.view_positions);
+namespace {
+
+// The note on probes that ended without a solution or a proof.
+void note_unknowns(const std::vector<std::string>& unknown_betas, bool found,
+                   BetaSearchResult& result) {
+  if (unknown_betas.empty()) return;
+  std::string list;
+  for (const auto& b : unknown_betas) list += (list.empty() ? "" : ", ") + b;
+  result.note = "probes without a solution or proof (time limit, or a heuristic's move budget) at beta " + list +
+                (found ? ": the beta found is feasible but may not be the largest"
+                       : ": no feasible beta found, none proved infeasible");
+}
+
+std::string expired_note(const Deadline& clock, bool found) {
+  return std::string(clock.interrupted() ? "interrupted" : "total time limit reached") +
+         (found ? ": the beta found is feasible but may not be the largest"
+                : ": no feasible beta found, none proved infeasible");
+}
+
+// The paper's order: a binary search, every probe by the back end.
+void search_bisect(const Instance& raw, const FormulationOptions& base, Backend& backend,
+                   const SolverOptions& solver_options, const BetaSearchOptions& options,
+                   const std::vector<double>& candidates, const Deadline& clock,
+                   BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi) {
   // Invariant: candidates[lo] is feasible (or lo = -1), candidates[hi] is not (or hi = size).
-  std::int64_t lo = -1, hi = static_cast<std::int64_t>(candidates.size());
-  std::optional<ProbeOutcome> best;
+  std::int64_t lo = -1;
   std::vector<std::string> unknown_betas;
   while (hi - lo > 1) {
     if (clock.expired()) {
       result.decided = false;
-      result.note = std::string(clock.interrupted() ? "interrupted" : "total time limit reached") +
-                    (best ? ": the beta found is feasible but may not be the largest"
-                          : ": no feasible beta found, none proved infeasible");
+      result.note = expired_note(clock, best.has_value());
       break;
     }
     // The first probe is beta = 0 (if it is infeasible, no beta is feasible).
@@ -104,29 +126,155 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
       hi = mid;
     }
   }
+  note_unknowns(unknown_betas, best.has_value(), result);
+}
+
+// The carry order (header): heuristic bisection, reach jumps, the back end just above the
+// largest known feasible candidate.
+void search_carry(const Instance& raw, const FormulationOptions& base, Backend& backend,
+                  const SolverOptions& solver_options, const BetaSearchOptions& options,
+                  const std::vector<double>& candidates, const Deadline& clock,
+                  BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi) {
+  LocalSearchBackend heuristic;
+  const bool exact = backend.is_exact();
+  // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
+  // candidates[hi] is infeasible (or hi = size); the heuristic failed at soft_hi (or soft_hi =
+  // hi). lo < soft_hi <= hi.
+  std::int64_t lo = -1, soft_hi = hi;
+  std::vector<std::string> unknown_betas;
+  auto take = [&](ProbeOutcome&& outcome, std::int64_t t) {
+    const std::int32_t reach =
+        selection_reach(candidates, raw.view_positions, outcome.solution.columns);
+    outcome.probe.reach = std::max<std::int32_t>(reach, static_cast<std::int32_t>(t));
+    result.probes.push_back(outcome.probe);
+    const std::int64_t new_lo = std::min<std::int64_t>(outcome.probe.reach, hi - 1);
+    // A selection that reaches further, or as far and cheaper, is the one to carry.
+    if (!best || new_lo > lo ||
+        (new_lo == lo && outcome.solution.objective < best->solution.objective))
+      best = std::move(outcome);
+    lo = std::max(lo, new_lo);
+  };
+  while (lo + 1 < hi) {
+    if (clock.expired()) {
+      result.decided = false;
+      result.note = expired_note(clock, best.has_value());
+      break;
+    }
+    const bool heuristic_step = lo + 1 < soft_hi && (exact ? options.heuristic_moves > 0 : true);
+    const std::int64_t t = !heuristic_step ? lo + 1 : lo < 0 ? 0 : lo + (soft_hi - lo) / 2;
+    const double beta = candidates[static_cast<std::size_t>(t)];
+    SolverOptions probe_options = solver_options;
+    probe_options.stop_at_first_solution = true;
+    if (best) probe_options.initial_solution = best->solution.columns;
+    Backend& by = heuristic_step && exact ? static_cast<Backend&>(heuristic) : backend;
+    if (heuristic_step && exact) probe_options.move_budget = options.heuristic_moves;
+    ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
+    if (heuristic_step && exact) outcome.probe.method = BetaProbeMethod::kHeuristic;
+    const SolveStatus status = outcome.solution.status;
+    if (has_solution(status)) {
+      take(std::move(outcome), t);
+      if (!heuristic_step) soft_hi = hi;  // the heuristic missed here: let it try above again
+      continue;
+    }
+    result.probes.push_back(outcome.probe);
+    if (status == SolveStatus::kInfeasible) {  // a proof (back end or presolve)
+      hi = soft_hi = t;
+    } else if (heuristic_step && exact) {
+      soft_hi = t;  // no claim: the back end decides later
+    } else {
+      result.decided = false;
+      unknown_betas.push_back(format_double(beta));
+      hi = soft_hi = t;
+    }
+  }
+  note_unknowns(unknown_betas, best.has_value(), result);
+}
+
+}  // namespace
+
+std::int32_t selection_reach(const std::vector<double>& candidates,
+                             const std::vector<Eigen::Vector3d>& view_positions,
+                             const std::vector<ColumnIndex>& selection) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const ColumnVector<double> nearest = nearest_candidate_distances(view_positions);
+  for (std::size_t a = 0; a < selection.size(); ++a)
+    for (std::size_t b = a + 1; b < selection.size(); ++b)
+      smallest = std::min(smallest,
+                          conflict_threshold(view_positions, nearest, selection[a], selection[b]));
+  // candidates[0] = 0 means no distance constraints at all, feasible for any covering selection.
+  const auto above = std::lower_bound(candidates.begin() + 1, candidates.end(), smallest);
+  return static_cast<std::int32_t>(above - candidates.begin()) - 1;
+}
+
+std::int32_t BetaSearchResult::backend_probes() const {
+  return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
+    return p.method == BetaProbeMethod::kBackend;
+  }));
+}
+std::int32_t BetaSearchResult::heuristic_probes() const {
+  return static_cast<std::int32_t>(probes.size()) - backend_probes();
+}
+std::int32_t BetaSearchResult::infeasibility_proofs() const {
+  return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
+    return p.status == SolveStatus::kInfeasible;
+  }));
+}
+std::int32_t BetaSearchResult::optimality_proofs() const {
+  return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
+    return p.status == SolveStatus::kOptimal;
+  }));
+}
+
+BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base, Backend& backend,
+                             const SolverOptions& solver_options,
+                             const BetaSearchOptions& options) {
+  if (raw.view_positions.empty())
+    throw InputError("instance " + raw.name +
+                     " has no view positions: the beta search needs view geometry");
+  const Deadline clock(options.total_time_limit_seconds, solver_options.interrupt);
+  BetaSearchResult result;
+  result.heuristic = !backend.is_exact();
+  SolverOptions effort = solver_options;
+  if (result.heuristic && effort.move_budget < 0)
+    effort.move_budget = options.heuristic_backend_moves;
+  const std::vector<double> candidates = beta_candidates(options.mode, raw.view_positions);
+  std::int64_t hi = static_cast<std::int64_t>(candidates.size());
+  std::optional<ProbeOutcome> best;
+  const bool carry = options.order == BetaProbeOrder::kCarry && !options.optimal_probes &&
+                     (result.heuristic || options.heuristic_moves > 0);
+  result.order = carry ? BetaProbeOrder::kCarry : BetaProbeOrder::kBisect;
+  if (carry)
+    search_carry(raw, base, backend, effort, options, candidates, clock, result, best, hi);
+  else
+    search_bisect(raw, base, backend, effort, options, candidates, clock, result, best, hi);
   result.next_candidate = hi < static_cast<std::int64_t>(candidates.size())
                               ? candidates[static_cast<std::size_t>(hi)]
                               : std::numeric_limits<double>::infinity();
-  if (!unknown_betas.empty()) {
-    std::string list;
-    for (const auto& b : unknown_betas) list += (list.empty() ? "" : ", ") + b;
-    result.note = "probes without a solution or proof (time limit) at beta " + list +
-                  (best ? ": the beta found is feasible but may not be the largest"
-                        : ": no feasible beta found, none proved infeasible");
-  }
   if (result.heuristic)
     result.note += std::string(result.note.empty() ? "" : "; ") + "heuristic search: back end '" +
                    backend.name() + "' cannot prove infeasibility";
-  if (best && !options.optimal_probes && best->solution.status == SolveStatus::kFeasible &&
-      !clock.expired()) {
-    // The final solve: the optimum at the largest feasible beta, started from the probe's solution.
-    SolverOptions final_options = solver_options;
-    final_options.initial_solution = best->solution.columns;
-    ProbeOutcome final =
-        run_probe(raw, base, best->probe.beta, backend, final_options, options, clock);
-    result.probes.push_back(final.probe);
-    if (has_solution(final.solution.status) && final.solution.objective <= best->solution.objective)
-      best = std::move(final);
+  if (best && !options.optimal_probes) {
+    // The final solve: the optimum at the largest feasible beta, started from the carried
+    // selection. In the carry order that selection may come from a smaller candidate (its reach
+    // is the larger one), so the final model is formulated anew; a final solve that ends without
+    // a solution leaves the result at the probe's own beta and model.
+    const double final_beta = carry ? candidates[static_cast<std::size_t>(
+                                          std::min<std::int64_t>(best->probe.reach, hi - 1))]
+                                    : best->probe.beta;
+    const bool needed =
+        best->solution.status != SolveStatus::kOptimal || final_beta != best->probe.beta;
+    if (needed && !clock.expired()) {
+      SolverOptions final_options = effort;
+      final_options.initial_solution = best->solution.columns;
+      ProbeOutcome final = run_probe(raw, base, final_beta, backend, final_options, options, clock);
+      result.probes.push_back(final.probe);
+      if (final.solution.status == SolveStatus::kInfeasible)
+        throw std::logic_error("internal: beta " + format_double(final_beta) +
+                               " was shown feasible but the final solve proved it infeasible");
+      if (has_solution(final.solution.status) &&
+          (final.solution.objective <= best->solution.objective || final_beta != best->probe.beta))
+        best = std::move(final);
+    }
   }
   if (best) {
     result.found = true;
@@ -152,6 +300,11 @@ nlohmann::ordered_json beta_search_to_json(const BetaSearchResult& result, BetaS
   j["heuristic"] = result.heuristic;
   j["note"] = result.note;
   j["seconds"] = result.seconds;
+  j["order"] = beta_probe_order_name(result.order);
+  j["backend_probes"] = result.backend_probes();
+  j["heuristic_probes"] = result.heuristic_probes();
+  j["infeasibility_proofs"] = result.infeasibility_proofs();
+  j["optimality_proofs"] = result.optimality_proofs();
   auto& probes = j["probes"] = nlohmann::ordered_json::array();
   for (const auto& p : result.probes) {
     probes.push_back({{"beta", p.beta},
@@ -160,7 +313,8 @@ nlohmann::ordered_json beta_search_to_json(const BetaSearchResult& result, BetaS
                       {"objective", number(p.objective)},
                       {"lower_bound", number(p.lower_bound)},
                       {"views", p.views},
-                      {"seconds", p.seconds}});
+                      {"seconds", p.seconds},
+                      {"method", p.method == BetaProbeMethod::kBackend ? "backend" : "heuristic"}});
   }
   return j;
 }

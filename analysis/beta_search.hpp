@@ -1,21 +1,40 @@
 // The beta search of the paper's distance constraints: the largest beta that stays feasible.
 //
-// A larger beta only adds conflicts (pair (v, w) conflicts iff beta >= its threshold), so
-// feasibility is monotone in beta and a binary search over sorted candidates finds the largest
-// feasible one, followed by the optimum at that beta.
+// A larger beta only adds conflicts (pair (v, w) conflicts iff beta >= its threshold b_vw), so
+// feasibility is monotone in beta: a selection feasible at beta is feasible at every smaller
+// beta, and a proof of infeasibility at beta holds at every larger one.
 //
 // Two candidate sets:
 // - paper grid: {0, 1.0, 1.1, ..., 9.9} (92 values), as the reference code;
 // - exact: 0 and the breakpoints of the formulation (the distinct betas at which the conflict
 //   set changes), so the result is the true largest feasible conflict set, not a 0.1 grid
 //   point: every beta in [beta, next_breakpoint) gives the same model.
+//
+// Two probe orders:
+// - bisect (the paper's): a binary search, every probe solved by the back end.
+// - carry (default): results carry across probes. A selection S found at any probe is feasible
+//   at every candidate below min_{v,w in S} b_vw (its reach), so the search jumps to the largest
+//   such candidate at once. Probes first run a cheap heuristic (local search with
+//   heuristic_moves moves, checked like every solution) in a bisection between the largest
+//   candidate known feasible and the smallest where the heuristic failed; only then does the back
+//   end decide the one candidate just above the largest known feasible one: a proof of
+//   infeasibility there ends the search, a solution moves it up by its reach. So an exact back
+//   end spends its effort on one infeasibility proof (plus one per heuristic miss) and the
+//   final optimum, instead of on every probe.
+// Both orders end with the optimum at the largest feasible candidate (started from the cheapest
+// selection known to be feasible there) and both give the same beta and optimum: every claim of
+// feasibility is a checked selection and every claim of infeasibility a proof of the back end
+// (or of presolve).
 // Every probe is recorded. A probe that ends without a solution and without a proof (time limit)
 // is "unknown": the search then moves down as if it were infeasible, as the authors did with
 // Gurobi time-outs, but says so (decided = false) instead of claiming the beta is the largest.
-// With a heuristic back end (no infeasibility proofs) the search is labelled heuristic.
+// With a heuristic back end (no infeasibility proofs) the search is labelled heuristic, and a
+// probe without a move budget gets heuristic_backend_moves moves instead of running to the time
+// limit (a heuristic proves nothing by running longer).
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +46,16 @@ namespace osvp {
 enum class BetaSearchMode { kPaperGrid, kExactBreakpoints };
 std::string beta_search_mode_name(BetaSearchMode mode);  // "grid", "exact"
 
+enum class BetaProbeOrder { kBisect, kCarry };
+std::string beta_probe_order_name(BetaProbeOrder order);  // "bisect", "carry"
+std::optional<BetaProbeOrder> beta_probe_order_from_name(const std::string& name);
+
+// Who decided a probe.
+enum class BetaProbeMethod {
+  kBackend,    // the back end of the search
+  kHeuristic,  // the carry order's heuristic feasibility check (local search)
+};
+
 struct BetaProbe {
   double beta = 0;
   std::int64_t conflicts = 0;
@@ -35,6 +64,8 @@ struct BetaProbe {
   double lower_bound = 0;
   std::int32_t views = 0;
   double seconds = 0;
+  BetaProbeMethod method = BetaProbeMethod::kBackend;
+  std::int32_t reach = -1;  // candidate index the probe's selection reaches (-1: none)
 };
 
 struct BetaSearchOptions {
@@ -45,6 +76,15 @@ struct BetaSearchOptions {
   bool optimal_probes = true;
   bool presolve = true;
   double total_time_limit_seconds = std::numeric_limits<double>::infinity();
+  // The order of probes (see above); optimal_probes, or heuristic_moves = 0 with an exact back
+  // end, implies the paper's bisection.
+  BetaProbeOrder order = BetaProbeOrder::kCarry;
+  // Carry order: local-search moves of the heuristic check before a back-end probe. Measured on
+  // the public meshes: feasible probes near beta* are found within 1000 moves; a failing check
+  // of 3000 moves costs about 20 ms.
+  std::int64_t heuristic_moves = 3000;
+  // A heuristic back end's moves per probe when the solver options set no move budget.
+  std::int64_t heuristic_backend_moves = 10000;
 };
 
 struct BetaSearchResult {
@@ -56,9 +96,24 @@ struct BetaSearchResult {
   std::vector<BetaProbe> probes;
   bool decided = true;     // every probe that steered the search was proved (no unknowns)
   bool heuristic = false;  // the back end cannot prove infeasibility
+  BetaProbeOrder order = BetaProbeOrder::kBisect;  // the order that ran
   std::string note;
   double seconds = 0;
+
+  // Probes by the back end and by the heuristic check; proofs: probes proved infeasible (by the
+  // back end or presolve) and proved optimal.
+  [[nodiscard]] std::int32_t backend_probes() const;
+  [[nodiscard]] std::int32_t heuristic_probes() const;
+  [[nodiscard]] std::int32_t infeasibility_proofs() const;
+  [[nodiscard]] std::int32_t optimality_proofs() const;
 };
+
+// The largest index t with candidates[t] below every pairwise conflict threshold of `selection`
+// (candidates ascending, candidates[0] = 0): the selection, feasible at some candidate, is
+// feasible at every candidate up to t. Exposed for tests.
+std::int32_t selection_reach(const std::vector<double>& candidates,
+                             const std::vector<Eigen::Vector3d>& view_positions,
+                             const std::vector<ColumnIndex>& selection);
 
 // The candidates of a mode, ascending.
 std::vector<double> beta_candidates(BetaSearchMode mode,

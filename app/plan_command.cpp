@@ -17,6 +17,7 @@ namespace {
 struct PlanArgs {
   std::string mesh = "builtin:default";
   std::string out;
+  std::string beta_probes = "carry";
   std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol",
               visibility = "fast";
   std::string up = "+z", front;
@@ -49,6 +50,13 @@ void print_summary(const PlanResult& plan, const std::string& dir, std::ostream&
         << format_double(s.lower_bound) << ")";
   }
   out << "\n";
+  if (plan.search) {
+    const BetaSearchResult& b = *plan.search;
+    out << "beta search " << beta_probe_order_name(b.order) << ": " << b.probes.size()
+        << " probes (" << b.backend_probes() << " by " << o.solver << ", " << b.heuristic_probes()
+        << " by the heuristic check), proofs: " << b.infeasibility_proofs() << " infeasible, "
+        << b.optimality_proofs() << " optimal\n";
+  }
   out << "movement   " << format_fixed(plan.movement_cost_m(), 3) << " m ("
       << format_fixed(plan.movement_cost(), 3) << " object units), path "
       << (plan.path.optimal ? "proved shortest"
@@ -78,6 +86,10 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_flag("--optimal-probes", o.optimal_probes,
                 "solve every beta probe to optimality, as the paper (same result, slower)");
+  cmd->add_option("--beta-probes", args->beta_probes,
+                  "carry (results carry across probes, heuristic check first) or bisect (paper)")
+      ->check(CLI::IsMember({"carry", "bisect"}))
+      ->capture_default_str();
   cmd->add_option("--solver", o.solver, "back end: exact, cbc, local-search, greedy, lp-ipopt")
       ->capture_default_str();
   cmd->add_option("--views", o.views,
@@ -134,6 +146,7 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
       options.mesh = args->mesh;
       options.beta = args->beta;
       options.presolve = !args->no_presolve;
+      options.beta_probe_order = *beta_probe_order_from_name(args->beta_probes);
       if (auto f = row_filter_from_name(args->filter))
         options.row_filter = *f;
       else

@@ -5,6 +5,7 @@ add_library(osvp_solvers STATIC
   cbc_backend.cpp
   cover_state.cpp
   greedy.cpp
+  independence_bound.cpp
   lp/covering_lp.cpp
   lp/dual_simplex.cpp
   local_search.cpp

@@ -7,6 +7,7 @@
 #include "solvers/cover_state.hpp"
 #include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
+#include "solvers/independence_bound.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/lp/dual_simplex.hpp"
 #include "solvers/symmetry.hpp"
@@ -900,8 +901,40 @@ Solution solve_orbital_regions(const Instance& model, const SolverOptions& optio
 
 }  // namespace
 
+namespace {
+
+// The row independence bound before any LP (solvers/independence_bound.hpp): a proof of
+// infeasibility in microseconds when one row's columns cannot hold its demand without conflicts.
+std::optional<Solution> infeasible_by_row_independence(const Instance& model,
+                                                       const SolverOptions& options,
+                                                       const Deadline& clock) {
+  const IndependenceCheck check = check_row_independence(model);
+  if (!check.infeasible_row) return std::nullopt;
+  const RowIndex i = *check.infeasible_row;
+  Solution s;
+  s.backend = "exact";
+  s.seed = options.seed;
+  s.status = SolveStatus::kInfeasible;
+  s.lower_bound = std::numeric_limits<double>::infinity();
+  s.message =
+      "row " + std::to_string(i.value()) + " needs " + std::to_string(model.demand[i]) +
+      " of its " + std::to_string(model.matrix.row_size(i)) +
+      " columns, but no such number of them are free of conflicts with each other and with the "
+      "fixed columns";
+  s.set_statistic("nodes", 0);
+  s.set_statistic("independence_rows", check.rows_checked);
+  s.set_statistic("independence_nodes", static_cast<double>(check.nodes));
+  s.set_statistic("time_to_proof", clock.elapsed());
+  s.seconds = clock.elapsed();
+  return s;
+}
+
+}  // namespace
+
 Solution BranchAndBoundBackend::solve(const Instance& model, const SolverOptions& options) {
   const Deadline clock(options.time_limit_seconds, options.interrupt);
+  if (std::optional<Solution> proof = infeasible_by_row_independence(model, options, clock))
+    return *proof;
   const OrbitalChain chain = orbital_chain(model, clock);
   if (chain.regions.empty()) {
     SolverOptions rest = options;

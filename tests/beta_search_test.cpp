@@ -12,7 +12,9 @@
 #include "instances/base/random.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
+#include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
+#include "solvers/local_search.hpp"
 #include "tests/test_support.hpp"
 
 namespace osvp {
@@ -20,11 +22,31 @@ namespace {
 
 // Views: the authors' 40-view pattern at radius 3. Elements: random directions; a view sees an
 // element when their angle is below 50 degrees (a stand-in for visibility of a convex object).
+Instance cap_instance_on(const std::vector<Eigen::Vector3d>& views, std::uint64_t seed,
+                         int elements);
+
 Instance cap_instance(std::uint64_t seed, int elements) {
   std::ifstream in(testing::shared_path("reference/hemisphere/40.txt"));
   std::vector<Eigen::Vector3d> views;
   double x, y, z;
   while (in >> x >> y >> z) views.push_back(3.0 * Eigen::Vector3d(x, y, z).normalized());
+  return cap_instance_on(views, seed, elements);
+}
+
+// n views on a Fibonacci spiral over the upper hemisphere, radius 3 (no data files).
+std::vector<Eigen::Vector3d> spiral_views(int n) {
+  std::vector<Eigen::Vector3d> views;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < n; ++k) {
+    const double z = 1.0 - (k + 0.5) / n;
+    const double r = std::sqrt(1.0 - z * z);
+    views.push_back(3.0 * Eigen::Vector3d(r * std::cos(golden * k), r * std::sin(golden * k), z));
+  }
+  return views;
+}
+
+Instance cap_instance_on(const std::vector<Eigen::Vector3d>& views, std::uint64_t seed,
+                         int elements) {
   Random rng(seed);
   std::vector<std::vector<ColumnIndex>> rows;
   std::vector<Eigen::Vector3d> centres;
@@ -61,10 +83,10 @@ TEST(BetaSearch, GridSearchIsMonotoneAndAgreesWithCbc) {
   BranchAndBoundBackend exact;
   CbcBackend cbc;
   for (int a : {1, 2, 3}) {
-    const BetaSearchResult own =
-        search_beta(raw, alpha(a), exact, {}, {.mode = BetaSearchMode::kPaperGrid});
-    const BetaSearchResult ref =
-        search_beta(raw, alpha(a), cbc, {}, {.mode = BetaSearchMode::kPaperGrid});
+    const BetaSearchOptions bisect{.mode = BetaSearchMode::kPaperGrid,
+                                   .order = BetaProbeOrder::kBisect};
+    const BetaSearchResult own = search_beta(raw, alpha(a), exact, {}, bisect);
+    const BetaSearchResult ref = search_beta(raw, alpha(a), cbc, {}, bisect);
     ASSERT_TRUE(own.found) << "alpha " << a;
     EXPECT_TRUE(own.decided);
     EXPECT_FALSE(own.heuristic);
@@ -146,21 +168,102 @@ class TimingOutBackend final : public Backend {
 TEST(BetaSearch, TimedOutProbeIsUnknownNotInfeasible) {
   const Instance raw = cap_instance(5, 150);
   BranchAndBoundBackend exact;
-  const BetaSearchResult truth = search_beta(
-      raw, alpha(1), exact, {}, {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
+  const BetaSearchOptions bisect{
+      .mode = BetaSearchMode::kPaperGrid, .presolve = false, .order = BetaProbeOrder::kBisect};
+  const BetaSearchResult truth = search_beta(raw, alpha(1), exact, {}, bisect);
   ASSERT_TRUE(truth.found && truth.beta > 1.0);
   // Every model with more conflicts than the one at beta 1.0 "times out".
   FormulationOptions at_one = alpha(1);
   at_one.beta = 1.0;
   TimingOutBackend flaky(formulate(raw, at_one).model.conflicts.size());
-  const BetaSearchResult r = search_beta(raw, alpha(1), flaky, {},
-                                         {.mode = BetaSearchMode::kPaperGrid, .presolve = false});
+  const BetaSearchResult r = search_beta(raw, alpha(1), flaky, {}, bisect);
   EXPECT_FALSE(r.decided);
   EXPECT_TRUE(r.found);
   EXPECT_LE(r.beta, 1.0);
   EXPECT_NE(r.note.find("may not be the largest"), std::string::npos) << r.note;
   for (const auto& p : r.probes)
     EXPECT_NE(p.status, SolveStatus::kInfeasible) << "nothing was proved infeasible";
+}
+
+// The carry order (heuristic checks, reach jumps, one back-end probe above the largest known
+// feasible candidate) gives the bisection's beta and optimum, with fewer back-end probes, and
+// CBC agrees on the model one candidate above it being infeasible.
+TEST(BetaSearch, CarryOrderAgreesWithBisection) {
+  BranchAndBoundBackend exact;
+  CbcBackend cbc;
+  int fewer = 0, cases = 0;
+  for (std::uint64_t seed : {7, 11, 5}) {
+    const Instance raw = cap_instance_on(spiral_views(40), seed, 120);
+    for (int a : {1, 2, 3}) {
+      const BetaSearchResult bisect = search_beta(raw, alpha(a), exact, {},
+                                                  {.mode = BetaSearchMode::kPaperGrid,
+                                                   .optimal_probes = false,
+                                                   .order = BetaProbeOrder::kBisect});
+      const BetaSearchResult carry = search_beta(raw, alpha(a), exact, {},
+                                                 {.mode = BetaSearchMode::kPaperGrid,
+                                                  .optimal_probes = false,
+                                                  .order = BetaProbeOrder::kCarry});
+      ASSERT_TRUE(bisect.found && carry.found) << "seed " << seed << " alpha " << a;
+      EXPECT_EQ(carry.order, BetaProbeOrder::kCarry);
+      EXPECT_TRUE(carry.decided);
+      EXPECT_EQ(carry.beta, bisect.beta) << "seed " << seed << " alpha " << a;
+      EXPECT_EQ(carry.next_candidate, bisect.next_candidate);
+      EXPECT_EQ(carry.solution.status, SolveStatus::kOptimal);
+      EXPECT_EQ(carry.solution.objective, bisect.solution.objective);
+      EXPECT_EQ(carry.model.options.beta, carry.beta);
+      for (const auto& p : carry.probes) {
+        if (p.beta <= carry.beta) {
+          EXPECT_NE(p.status, SolveStatus::kInfeasible) << p.beta;
+        } else
+          EXPECT_FALSE(has_solution(p.status)) << p.beta;
+      }
+      ++cases;
+      fewer += carry.backend_probes() < bisect.backend_probes() ? 1 : 0;
+      if (std::isfinite(carry.next_candidate)) {
+        FormulationOptions above = alpha(a);
+        above.beta = carry.next_candidate;
+        EXPECT_EQ(solve_checked(cbc, formulate(raw, above).model, {}).status,
+                  SolveStatus::kInfeasible);
+      }
+    }
+  }
+  EXPECT_GT(fewer, cases / 2) << "the carry order should need fewer back-end probes";
+}
+
+TEST(BetaSearch, SelectionReachIsTheLargestCandidateBelowEveryThreshold) {
+  // Four views on a line at 0, 1, 3, 7: d_min = 1, 1, 2, 4.
+  const std::vector<Eigen::Vector3d> p{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {7, 0, 0}};
+  const std::vector<double> grid = beta_candidates(BetaSearchMode::kPaperGrid, p);
+  // {0, 2}: d = 3, max(d_min) = 2: threshold 1.5, so reach is beta 1.4 (1.5 conflicts).
+  const std::int32_t r02 = selection_reach(grid, p, {ColumnIndex(0), ColumnIndex(2)});
+  EXPECT_DOUBLE_EQ(grid[static_cast<std::size_t>(r02)], 1.4);
+  // {1, 3}: d = 6, max(d_min) = 4: threshold 1.5 as well; with 0 added, {0, 1} at d = 1 / 1 = 1.
+  const std::int32_t r013 =
+      selection_reach(grid, p, {ColumnIndex(0), ColumnIndex(1), ColumnIndex(3)});
+  EXPECT_EQ(r013, 0) << "beta 1.0 already forbids views 0 and 1; only beta 0 is left";
+  // A single view conflicts with nothing: every candidate.
+  EXPECT_EQ(selection_reach(grid, p, {ColumnIndex(2)}), static_cast<std::int32_t>(grid.size()) - 1);
+  // The reach agrees with the formulation's own conflicts at every candidate.
+  for (std::size_t t = 1; t < grid.size(); ++t) {
+    const auto conflicts = distance_conflicts(p, grid[t]);
+    const bool has = std::find(conflicts.begin(), conflicts.end(),
+                               ConflictPair{ColumnIndex(0), ColumnIndex(2)}) != conflicts.end();
+    EXPECT_EQ(has, static_cast<std::int32_t>(t) > r02) << grid[t];
+  }
+}
+
+TEST(BetaSearch, HeuristicBackEndGetsAMoveBudgetPerProbe) {
+  const Instance raw = cap_instance_on(spiral_views(40), 3, 80);
+  LocalSearchBackend local;
+  SolverOptions so;
+  so.time_limit_seconds = 30;  // would be spent in full by every probe without a budget
+  const Deadline clock;
+  const BetaSearchResult r =
+      search_beta(raw, alpha(2), local, so, {.mode = BetaSearchMode::kPaperGrid});
+  EXPECT_LT(clock.elapsed(), 10.0);
+  EXPECT_TRUE(r.found);
+  EXPECT_TRUE(r.heuristic);
+  EXPECT_NE(r.note.find("cannot prove infeasibility"), std::string::npos) << r.note;
 }
 
 TEST(BetaSearch, NeedsViewGeometry) {

@@ -57,6 +57,7 @@ struct PlanOptions {
   std::optional<double> beta;                          // fixed beta (no search)
   BetaSearchMode beta_search = BetaSearchMode::kPaperGrid;
   bool optimal_probes = false;  // see BetaSearchOptions
+  BetaProbeOrder beta_probe_order = BetaProbeOrder::kCarry;
   // Solver.
   std::string solver = "exact";
   double time_limit_seconds = 60;  // per solve
