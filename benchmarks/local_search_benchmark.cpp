@@ -237,7 +237,7 @@ void compare_table(const Args& args) {
   const std::size_t seeds = args.last_seed - args.first_seed + 1;
   for (const auto& k : bench::known_optima()) {
     if (!std::regex_match(k.name, pattern)) continue;
-    const Instance in = read_instance(bench::shared_dir() + "/benchmarks/" + k.file);
+    const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     for (double limit : args.limits) {
       for (const bool pricing : {false, true}) {
         const CompareRow r = compare_runs(in, k, limit, pricing, args);

@@ -6,6 +6,7 @@ add_library(osvp_solvers STATIC
   column_core.cpp
   cover_state.cpp
   greedy.cpp
+  independence_bound.cpp
   lp/covering_lp.cpp
   lp/dual_simplex.cpp
   lagrangian.cpp
