@@ -11,6 +11,7 @@ add_library(osvp_analysis STATIC
   checked_solve.cpp
   checker.cpp
   evaluation/coverage_proxies.cpp
+  evaluation/image_metrics.cpp
   path/edge_cost.cpp
   path/open_path.cpp
   path/path_branch_and_bound.cpp

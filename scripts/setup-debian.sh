@@ -11,6 +11,8 @@ packages=(
   liboctomap-dev libassimp-dev libgtest-dev libcli11-dev nlohmann-json3-dev libpng-dev
   # independent solvers the tests run on exported files
   coinor-cbc glpk-utils
+  # the independent SSIM the tests compare with (scikit-image)
+  python3 python3-numpy python3-skimage
   # fuzzing and sanitizers, formatting
   clang-14 libclang-rt-14-dev clang-format
   # paper figures
