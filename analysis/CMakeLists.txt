@@ -12,6 +12,8 @@ add_library(osvp_analysis STATIC
   checker.cpp
   evaluation/coverage_proxies.cpp
   evaluation/image_metrics.cpp
+  evaluation/radiance_field.cpp
+  evaluation/radiance_field_kernels.cpp
   path/edge_cost.cpp
   path/open_path.cpp
   path/path_branch_and_bound.cpp

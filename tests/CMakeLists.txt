@@ -28,6 +28,7 @@ add_executable(osvp_tests
   degradation_test.cpp
   evaluation_test.cpp
   image_metrics_test.cpp
+  radiance_field_test.cpp
   study_test.cpp
   bad_input_catalogue_test.cpp
   time_limit_test.cpp

@@ -35,12 +35,12 @@ struct RgbImage {
   int height = 0;
   std::vector<float> rgb;
   [[nodiscard]] float* at(int x, int y) {
-    return rgb.data() +
-           3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    return rgb.data() + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                             static_cast<std::size_t>(x));
   }
   [[nodiscard]] const float* at(int x, int y) const {
-    return rgb.data() +
-           3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    return rgb.data() + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                             static_cast<std::size_t>(x));
   }
   bool operator==(const RgbImage&) const = default;
 };
@@ -56,10 +56,28 @@ struct PosedImage {
 struct RadianceFieldOptions {
   double bound = 1.05;  // half side of the modelled cube, object units
   Eigen::Vector3f background = Eigen::Vector3f(1, 1, 1);
-  int iterations = 0;  // 0: the default of the implementation (documented in the .cpp)
+  static constexpr int kDefaultIterations = 2000;
+  int iterations = 0;  // 0: kDefaultIterations
   std::uint64_t seed = 1;
   int threads = 0;  // 0 = all cores; results do not depend on it
-  // Further fields (grid sizes, learning rates, TV weight, ...) as the implementation needs them.
+  // Vertices per side of each stage (coarse to fine, each grid upsampled trilinearly from the
+  // previous one) and the share of the iterations after which each later stage starts.
+  std::vector<int> grid_sizes = {32, 64, 128};
+  std::vector<double> grid_growth_at = {0.25, 0.5};
+  int rays_per_batch = 4096;
+  double step_ratio = 0.5;  // sample spacing in grid spacings of the current stage
+  // Adam learning rates of the raw density and colour values, decayed exponentially to
+  // final_learning_rate_factor times themselves at the last iteration.
+  double density_learning_rate = 1.0;
+  double colour_learning_rate = 0.3;
+  double final_learning_rate_factor = 0.1;
+  double density_tv = 1e-9;  // total-variation weights (see radiance_field.cpp)
+  double colour_tv = 1e-9;
+  double alpha_init = 1e-4;       // initial opacity of one step of the coarsest grid
+  double occupancy_alpha = 1e-3;  // cells whose largest step opacity is below this are skipped
+  int occupancy_interval = 16;    // iterations between occupancy updates
+  double occupancy_warmup = 0.1;  // share of the iterations before the first update
+  double termination = 1e-3;      // early ray termination: transmittance threshold
 };
 
 struct RadianceFieldReport {
@@ -67,6 +85,8 @@ struct RadianceFieldReport {
   std::int32_t final_grid = 0;  // vertices per side at the end
   double final_loss = 0;        // photometric MSE of the last iterations
   double train_seconds = 0;
+  double occupied_share = 0;   // share of the final grid's cells not skipped
+  double samples_per_ray = 0;  // composited samples per training ray, last iterations
 };
 
 class RadianceField {
@@ -74,7 +94,8 @@ class RadianceField {
   // Trains on `views` (at least one). `progress(iteration, loss)` is called now and then (a
   // terminal progress line; may throw to stop, e.g. Interrupted). Throws InputError for bad
   // options or empty input.
-  static RadianceField train(const std::vector<PosedImage>& views, const RadianceFieldOptions& options,
+  static RadianceField train(const std::vector<PosedImage>& views,
+                             const RadianceFieldOptions& options,
                              const std::function<void(int, double)>& progress = {});
 
   // The field rendered through every pixel centre of the camera (the ray convention of

@@ -1,0 +1,223 @@
+// The radiance field on a mesh: seconds of each phase of an evaluation (render the training
+// views, train, render the test views, metrics) and PSNR / SSIM on held-out views, at the
+// defaults of RadianceFieldOptions, plus a convergence check (twice the iterations, a finer final
+// grid) and optionally a view-count sweep.
+// Usage: osvp_bench_radiance_field [--mesh FILE]... [--views K] [--test-views N] [--width W]
+//        [--height H] [--iterations N] [--threads T] [--seed S] [--convergence] [--sweep]
+//   Without --mesh: the built-in mug. Appearance: the mesh's vertex colours, else a procedural
+//   colour of the normalized vertex positions; lit by the fixed light of the ray caster (the same
+//   colour from every view) and composited on white. Training views: K hemisphere-spiral
+//   directions at radius 3; test views: N spiral directions with another phase (none coincide).
+#include <cstdio>
+#include <ctime>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "analysis/capture/ray_caster.hpp"
+#include "analysis/evaluation/image_metrics.hpp"
+#include "analysis/evaluation/radiance_field.hpp"
+#include "benchmarks/bench_support.hpp"
+#include "instances/base/error.hpp"
+#include "instances/mesh/builtin_shapes.hpp"
+#include "instances/mesh/mesh_loader.hpp"
+#include "instances/mesh/normalization.hpp"
+#include "instances/views/view_space.hpp"
+
+namespace {
+
+using namespace osvp;
+
+TriangleMesh coloured(TriangleMesh mesh) {
+  if (!mesh.vertex_colors.empty()) return mesh;
+  for (const auto& p : mesh.vertices) {
+    mesh.vertex_colors.emplace_back(static_cast<float>(0.5 + 0.45 * std::sin(5 * p.x() + 1)),
+                                    static_cast<float>(0.5 + 0.45 * std::sin(6 * p.y() + 2)),
+                                    static_cast<float>(0.5 + 0.45 * std::cos(7 * p.z())));
+  }
+  return mesh;
+}
+
+RgbImage composite(const RgbaImage& rgba, const Eigen::Vector3f& background) {
+  RgbImage out{rgba.width, rgba.height, {}};
+  out.rgb.reserve(3 * rgba.pixels.size() / 4);
+  for (int y = 0; y < rgba.height; ++y) {
+    for (int x = 0; x < rgba.width; ++x) {
+      const std::uint8_t* p = rgba.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        out.rgb.push_back(p[3] != 0 ? static_cast<float>(p[c]) / 255.0f : background[c]);
+    }
+  }
+  return out;
+}
+
+CameraIntrinsics scaled_camera(int width, int height) {
+  const CameraIntrinsics full;
+  const double sx = width / static_cast<double>(full.width),
+               sy = height / static_cast<double>(full.height);
+  return {width, height, full.fx * sx, full.fy * sy, full.cx * sx, full.cy * sy};
+}
+
+std::vector<PosedImage> rendered_views(const MeshRayCaster& caster,
+                                       const std::vector<Eigen::Vector3d>& directions,
+                                       const CameraIntrinsics& camera, int threads,
+                                       const Eigen::Vector3f& background) {
+  std::vector<PosedImage> views;
+  RenderOptions render;
+  render.threads = threads;
+  for (const auto& d : directions) {
+    PosedImage v;
+    v.camera = camera;
+    v.pose = look_at(3 * d);
+    v.image = composite(render_image(caster, camera, v.pose, render), background);
+    views.push_back(std::move(v));
+  }
+  return views;
+}
+
+// Process CPU seconds (all threads): on a shared machine wall time depends on the other load.
+double cpu_seconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+struct Evaluation {
+  double train_cpu_seconds = 0;
+  double train_seconds = 0, render_seconds = 0, metric_seconds = 0;
+  double psnr = 0, ssim = 0, worst_psnr = 1e9;
+  RadianceFieldReport report;
+};
+
+Evaluation evaluate(const std::vector<PosedImage>& training, const std::vector<PosedImage>& test,
+                    const RadianceFieldOptions& options) {
+  Evaluation e;
+  std::optional<RadianceField> field;
+  const double cpu = cpu_seconds();
+  e.train_seconds =
+      bench::seconds_of([&] { field.emplace(RadianceField::train(training, options)); });
+  e.train_cpu_seconds = cpu_seconds() - cpu;
+  std::vector<RgbImage> renders;
+  e.render_seconds = bench::seconds_of([&] {
+    for (const auto& v : test) renders.push_back(field->render(v.camera, v.pose));
+  });
+  e.metric_seconds = bench::seconds_of([&] {
+    for (std::size_t i = 0; i < test.size(); ++i) {
+      const double p = psnr(test[i].image, renders[i]);
+      e.psnr += p;
+      e.worst_psnr = std::min(e.worst_psnr, p);
+      e.ssim += ssim(test[i].image, renders[i]);
+    }
+  });
+  e.psnr /= static_cast<double>(test.size());
+  e.ssim /= static_cast<double>(test.size());
+  e.report = field->report();
+  return e;
+}
+
+std::string grids(const RadianceFieldOptions& o) {
+  std::string s;
+  for (int r : o.grid_sizes) s += (s.empty() ? "" : "-") + std::to_string(r);
+  return s;
+}
+
+void print_row(const std::string& mesh, const std::string& setting, int k, double render_train,
+               const Evaluation& e, const RadianceFieldOptions& o) {
+  std::printf(
+      "| %s | %s | %d | %d | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | "
+      "%.4f | "
+      "%.3f | %.0f |\n",
+      mesh.c_str(), setting.c_str(), k, e.report.iterations, grids(o).c_str(), render_train,
+      e.train_seconds, e.train_cpu_seconds, e.render_seconds, e.metric_seconds,
+      render_train + e.train_seconds + e.render_seconds + e.metric_seconds, e.psnr, e.ssim,
+      e.worst_psnr, e.report.final_loss, e.report.occupied_share, e.report.samples_per_ray);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> meshes;
+  int views = 24, test_views = 100, width = 200, height = 150, iterations = 0, threads = 0;
+  std::uint64_t seed = 1;
+  bool convergence = false, sweep = false;
+  CLI::App app(
+      "Radiance field: seconds per evaluation phase, PSNR and SSIM on held-out views, convergence",
+      "osvp_bench_radiance_field");
+  app.add_option("--mesh", meshes, "mesh files (default: the built-in mug)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--views", views, "training views")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--test-views", test_views, "held-out views")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--width", width, "image width")
+      ->check(CLI::Range(11, 4096))
+      ->capture_default_str();
+  app.add_option("--height", height, "image height")
+      ->check(CLI::Range(11, 4096))
+      ->capture_default_str();
+  app.add_option("--iterations", iterations, "training iterations (0: the default)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  app.add_option("--threads", threads, "threads (0: all cores)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  bench::add_seed_option(app, seed, "training seed");
+  app.add_flag("--convergence", convergence,
+               "also train with twice the iterations and a 1.5x final grid");
+  app.add_flag("--sweep", sweep, "also train on 3, 6, 12 views");
+  bench::parse_command_line(app, argc, argv);
+  try {
+    std::vector<std::pair<std::string, TriangleMesh>> inputs;
+    if (meshes.empty()) inputs.emplace_back("mug (builtin)", builtin_shape("default"));
+    for (const auto& m : meshes)
+      inputs.emplace_back(m.substr(m.find_last_of('/') + 1), load_mesh(m));
+    RadianceFieldOptions options;
+    options.iterations = iterations;
+    options.threads = threads;
+    options.seed = seed;
+    const CameraIntrinsics camera = scaled_camera(width, height);
+    std::printf("Training %dx%d images, %d held-out views, %u hardware threads, seed %llu\n\n",
+                width, height, test_views, std::max(1u, std::thread::hardware_concurrency()),
+                static_cast<unsigned long long>(seed));
+    std::printf(
+        "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | test "
+        "render s | "
+        "metrics s | total s | PSNR | SSIM | worst PSNR | train MSE | occupied | samples/ray |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const auto& [name, mesh] : inputs) {
+      const MeshRayCaster caster(coloured(normalize_mesh(mesh).mesh));
+      std::vector<PosedImage> training, test;
+      const double render_train = bench::seconds_of([&] {
+        training = rendered_views(caster, hemisphere_spiral(views, 0), camera, threads,
+                                  options.background);
+      });
+      test = rendered_views(caster, hemisphere_spiral(test_views, 0.5), camera, threads,
+                            options.background);
+      print_row(name, "defaults", views, render_train, evaluate(training, test, options), options);
+      if (convergence) {
+        auto longer = options;
+        longer.iterations =
+            2 * (iterations > 0 ? iterations : RadianceFieldOptions::kDefaultIterations);
+        print_row(name, "2x iterations", views, render_train, evaluate(training, test, longer),
+                  longer);
+        auto finer = options;
+        finer.grid_sizes.back() = finer.grid_sizes.back() * 3 / 2;
+        print_row(name, "1.5x final grid", views, render_train, evaluate(training, test, finer),
+                  finer);
+      }
+      if (sweep) {
+        for (int k : {3, 6, 12}) {
+          const auto few =
+              rendered_views(caster, hemisphere_spiral(k, 0), camera, threads, options.background);
+          print_row(name, "view sweep", k, 0, evaluate(few, test, options), options);
+        }
+      }
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "osvp_bench_radiance_field: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
