@@ -14,6 +14,9 @@ add_library(osvp_analysis STATIC
   evaluation/image_metrics.cpp
   evaluation/radiance_field.cpp
   evaluation/radiance_field_kernels.cpp
+  evaluation/evaluation_outputs.cpp
+  evaluation/plan_scene.cpp
+  evaluation/reconstruction_evaluation.cpp
   evaluation/test_views.cpp
   path/edge_cost.cpp
   path/open_path.cpp

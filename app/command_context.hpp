@@ -23,6 +23,7 @@ void add_verify_command(CLI::App& app, CommandContext& context);
 void add_plan_command(CLI::App& app, CommandContext& context);
 void add_instance_command(CLI::App& app, CommandContext& context);
 void add_capture_command(CLI::App& app, CommandContext& context);
+void add_evaluate_command(CLI::App& app, CommandContext& context);
 void add_study_command(CLI::App& app, CommandContext& context);
 void add_merge_command(CLI::App& app, CommandContext& context);
 void add_table_command(CLI::App& app, CommandContext& context);

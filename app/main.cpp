@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   add_verify_command(app, context);
   add_instance_command(app, context);
   add_capture_command(app, context);
+  add_evaluate_command(app, context);
   add_study_command(app, context);
   add_merge_command(app, context);
   add_table_command(app, context);

@@ -71,6 +71,14 @@ const std::vector<std::pair<std::string, std::string>>& value_flags() {
       {"instance_filter", "instances: none, paper, stated (default none)"},
       {"instance_demands",
        "instances: alpha (rows demand alpha, default) or file (the file's demands)"},
+      {"image_metrics",
+       "radiance-field: PSNR and SSIM of a radiance field trained on each mesh plan's views of "
+       "the true mesh (osvp evaluate; default none)"},
+      {"evaluate_test_views", "image metrics: novel test views (default 100)"},
+      {"evaluate_width", "image metrics: image width (default 200)"},
+      {"evaluate_height", "image metrics: image height (default 150)"},
+      {"evaluate_iterations", "image metrics: training iterations (default 0: the field's)"},
+      {"evaluate_grid", "image metrics: one grid of N vertices per side (default: coarse to fine)"},
   };
   return flags;
 }

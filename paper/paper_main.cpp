@@ -2,6 +2,9 @@
 // meshes (run through paper/regenerate.sh, which also draws the figures with gnuplot).
 //
 // Usage: osvp_paper --meshes DIR --shared DIR --out DIR [--only REGEX] [--alphas 1-7]
+//                   [--parts table1,ablation,baselines,prior] [--evaluate radiance-field]
+//                   [--test-views 100] [--width 200] [--height 150] [--iterations 0]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -31,7 +34,39 @@ int main(int argc, char** argv) {
       config.out_dir = v;
     else if (a == "--only")
       config.only = v;
-    else if (a == "--alphas") {
+    else if (a == "--parts") {
+      config.parts.clear();
+      std::size_t start = 0;
+      while (start <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        const std::string part = v.substr(start, comma - start);
+        const auto& known = paper::paper_parts();
+        if (std::find(known.begin(), known.end(), part) == known.end()) {
+          std::cerr << "osvp_paper: --parts: '" << part
+                    << "' is not one of table1, ablation, baselines, prior\n";
+          return 2;
+        }
+        config.parts.push_back(part);
+        start = comma + 1;
+      }
+    } else if (a == "--evaluate") {
+      if (v != "radiance-field" && v != "none") {
+        std::cerr << "osvp_paper: --evaluate wants radiance-field or none\n";
+        return 2;
+      }
+      config.image_metrics = v == "radiance-field";
+    } else if (a == "--test-views" || a == "--width" || a == "--height" || a == "--iterations") {
+      int n = 0;
+      char rest = 0;
+      if (std::sscanf(v.c_str(), "%d%c", &n, &rest) != 1 || n < (a == "--iterations" ? 0 : 1)) {
+        std::cerr << "osvp_paper: " << a << " wants a positive integer\n";
+        return 2;
+      }
+      if (a == "--test-views") config.evaluation.test_views.count = n;
+      if (a == "--width") config.evaluation.width = n;
+      if (a == "--height") config.evaluation.height = n;
+      if (a == "--iterations") config.evaluation.field.iterations = n;
+    } else if (a == "--alphas") {
       int lo = 1, hi = 7;
       if (std::sscanf(v.c_str(), "%d-%d", &lo, &hi) != 2 || lo < 1 || hi < lo) {
         std::cerr << "osvp_paper: --alphas wants LO-HI\n";
@@ -66,9 +101,22 @@ int main(int argc, char** argv) {
     }
     for (const auto& [name, content] : paper::figure_data(runs, config))
       write_file_atomically(config.out_dir + "/data/" + name, content);
+    double evaluate_seconds = 0;
+    for (const auto& r : runs) evaluate_seconds += r.evaluate_seconds;
     all += "Experiments: " + std::to_string(runs.size()) + " plans in " +
-           std::to_string(static_cast<int>(seconds)) + " s. Versions: " + versions_json().dump() +
-           "\n";
+           std::to_string(static_cast<int>(seconds)) + " s";
+    if (config.image_metrics)
+      all += " (image metrics " + std::to_string(static_cast<int>(evaluate_seconds)) +
+             " s of it: " + std::to_string(config.evaluation.test_views.count) + " test views, " +
+             std::to_string(config.evaluation.width) + "x" +
+             std::to_string(config.evaluation.height) + ", iterations " +
+             (config.evaluation.field.iterations == 0
+                  ? std::string("default")
+                  : std::to_string(config.evaluation.field.iterations)) +
+             ")";
+    all += ". Parts: ";
+    for (const auto& p : config.parts) all += p + (&p == &config.parts.back() ? "" : ",");
+    all += ". Versions: " + versions_json().dump() + "\n";
     write_file_atomically(config.out_dir + "/tables/all.md", all);
     std::cout << all;
   } catch (const InputError& e) {

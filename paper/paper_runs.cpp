@@ -1,5 +1,6 @@
 #include "paper/paper_runs.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "analysis/evaluation/plan_scene.hpp"
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"
 #include "instances/base/atomic_file.hpp"
@@ -65,8 +67,9 @@ std::vector<Eigen::Vector3d> positions_of(const PlanResult& plan) {
   return p;
 }
 
-Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const std::string& object,
-             const std::string& experiment, const std::string& variant, int alpha) {
+Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const TriangleMesh& truth_mesh,
+             const PaperConfig& c, const std::string& object, const std::string& experiment,
+             const std::string& variant, int alpha) {
   Run r;
   r.object = object;
   r.experiment = experiment;
@@ -81,6 +84,13 @@ Run evaluate(const PlanResult& plan, const SurfaceVoxels& truth, const std::stri
   EvaluationOptions eo;
   eo.metres_per_unit = plan.options.object_radius_m;
   r.proxies = evaluate_views_on_voxels(truth, positions_of(plan), alpha, eo);
+  if (c.image_metrics) {
+    const EvaluationResult images =
+        evaluate_reconstruction(scene_of_plan(plan, truth_mesh), c.evaluation);
+    r.psnr = images.psnr_mean;
+    r.ssim = images.ssim_mean;
+    r.evaluate_seconds = images.seconds.total;
+  }
   return r;
 }
 
@@ -105,13 +115,25 @@ void write_view_configuration(const PlanResult& plan, const std::string& out_dir
 }
 
 void progress(const Run& r) {
-  std::fprintf(stderr,
-               "paper: %-12s %-7s %-12s alpha %d: %2d views, %.3f m, share>=2 %.3f, %.2f s\n",
+  std::fprintf(stderr, "paper: %-12s %-7s %-12s alpha %d: %2d views, %.3f m, share>=2 %.3f, %.2f s",
                r.object.c_str(), r.experiment.c_str(), r.variant.c_str(), r.alpha, r.views,
                r.movement_m, r.proxies.share_seen_by_2, r.plan_seconds);
+  if (r.psnr)
+    std::fprintf(stderr, ", PSNR %.2f dB, SSIM %.4f (%.1f s)", *r.psnr, r.ssim.value_or(0),
+                 r.evaluate_seconds);
+  std::fprintf(stderr, "\n");
 }
 
 }  // namespace
+
+const std::vector<std::string>& paper_parts() {
+  static const std::vector<std::string> parts = {"table1", "ablation", "baselines", "prior"};
+  return parts;
+}
+
+bool PaperConfig::has_part(const std::string& part) const {
+  return std::find(parts.begin(), parts.end(), part) != parts.end();
+}
 
 std::vector<Run> run_experiments(const PaperConfig& c) {
   std::vector<Run> runs;
@@ -119,6 +141,11 @@ std::vector<Run> run_experiments(const PaperConfig& c) {
   for (const MeshFile& mesh : public_meshes(c)) {
     const TriangleMesh raw = load_mesh(mesh.path);
     const SurfaceVoxels truth = voxelize_surface(normalize_mesh(raw).mesh, grid_resolution(50));
+    const auto record = [&](const PlanResult& plan, const std::string& experiment,
+                            const std::string& variant, int alpha) {
+      runs.push_back(evaluate(plan, truth, raw, c, mesh.name, experiment, variant, alpha));
+      progress(runs.back());
+    };
     PlanOptions base;
     base.mesh = mesh.path;
     base.views = views;
@@ -126,40 +153,39 @@ std::vector<Run> run_experiments(const PaperConfig& c) {
       PlanOptions o = base;
       o.alpha = alpha;
       const PlanResult ours = run_plan(o);
-      runs.push_back(evaluate(ours, truth, mesh.name, "ours", "", alpha));
-      progress(runs.back());
+      record(ours, "ours", "", alpha);
       if (alpha == c.prior_alpha) write_view_configuration(ours, c.out_dir, mesh.name);
-      PlanOptions flat = o;
-      flat.beta = 0.0;
-      runs.push_back(evaluate(run_plan(flat), truth, mesh.name, "beta0", "", alpha));
-      progress(runs.back());
+      if (c.has_part("ablation")) {
+        PlanOptions flat = o;
+        flat.beta = 0.0;
+        record(run_plan(flat), "beta0", "", alpha);
+      }
+      if (!c.has_part("baselines")) continue;
       const int count = static_cast<int>(ours.views.size());
       for (int seed = 1; seed <= c.random_seeds; ++seed) {
         PlanOptions rnd = o;
         rnd.planner = PlannerKind::kRandom;
         rnd.count = count;
         rnd.seed = static_cast<std::uint64_t>(seed);
-        runs.push_back(evaluate(run_plan(rnd), truth, mesh.name, "random",
-                                "seed " + std::to_string(seed), alpha));
+        record(run_plan(rnd), "random", "seed " + std::to_string(seed), alpha);
       }
       PlanOptions pat = o;
       pat.planner = PlannerKind::kPattern;
       pat.count = count;
       pat.pattern_file = pattern_for(c, count);
-      runs.push_back(evaluate(run_plan(pat), truth, mesh.name, "pattern",
-                              pat.pattern_file.empty() ? "tammes " + std::to_string(count)
-                                                       : std::to_string(count) + ".txt",
-                              alpha));
-      progress(runs.back());
+      record(run_plan(pat), "pattern",
+             pat.pattern_file.empty() ? "tammes " + std::to_string(count)
+                                      : std::to_string(count) + ".txt",
+             alpha);
     }
+    if (!c.has_part("prior")) continue;
     // Prior quality: plan on a degraded copy of the truth, evaluate on the truth.
     for (const std::string& spec : c.degradations) {
       PlanOptions o = base;
       o.alpha = c.prior_alpha;
       o.mesh_data = std::make_shared<const TriangleMesh>(degrade_mesh(raw, spec));
       o.name = mesh.name + "-" + spec;
-      runs.push_back(evaluate(run_plan(o), truth, mesh.name, "prior", spec, c.prior_alpha));
-      progress(runs.back());
+      record(run_plan(o), "prior", spec, c.prior_alpha);
     }
   }
   return runs;
@@ -171,7 +197,7 @@ std::string runs_csv(const std::vector<Run>& runs) {
          "exposed_voxels,"
          "share_seen_by_1,share_seen_by_2,share_seen_by_alpha,mean_widest_baseline_deg,mean_"
          "dispersion_deg,"
-         "share_baseline_above_30deg,min_nearest_view_m,mean_nearest_view_m\n";
+         "share_baseline_above_30deg,min_nearest_view_m,mean_nearest_view_m,psnr,ssim,evaluate_s\n";
   for (const Run& r : runs) {
     const auto& p = r.proxies;
     const double m = p.metres_per_unit;
@@ -185,7 +211,9 @@ std::string runs_csv(const std::vector<Run>& runs) {
         << format_double(p.mean_dispersion_degrees) << ','
         << format_double(p.share_baseline_above_threshold) << ','
         << format_double(p.min_nearest_view_distance * m) << ','
-        << format_double(p.mean_nearest_view_distance * m) << '\n';
+        << format_double(p.mean_nearest_view_distance * m) << ','
+        << (r.psnr ? format_double(*r.psnr) : "") << ',' << (r.ssim ? format_double(*r.ssim) : "")
+        << ',' << (r.psnr ? format_fixed(r.evaluate_seconds, 3) : "") << '\n';
   }
   return out.str();
 }

@@ -71,6 +71,36 @@ const Getter kMinNn = [](const Run& r) {
 const Getter kMeanNn = [](const Run& r) {
   return r.proxies.mean_nearest_view_distance * r.proxies.metres_per_unit;
 };
+const Getter kPsnr = [](const Run& r) { return r.psnr.value_or(NAN); };
+const Getter kSsim = [](const Run& r) { return r.ssim.value_or(NAN); };
+
+std::string paper_value(const double (&values)[7], int alpha, int decimals) {
+  return alpha >= 1 && alpha <= 7 ? format_fixed(values[alpha - 1], decimals) : "-";
+}
+
+// Table I's image-metric columns of one alpha (with image metrics on).
+void add_image_columns(std::vector<std::string>& row, const std::vector<Run>& runs, int a,
+                       bool first) {
+  row.push_back(mean_sd(values_of(per_object(runs, "ours", a, kPsnr)), 2));
+  row.push_back(paper_value(kPaperPsnr, a, 2));
+  row.push_back(mean_sd(values_of(per_object(runs, "ours", a, kSsim)), 4));
+  row.push_back(paper_value(kPaperSsim, a, 4));
+  if (first) {
+    row.push_back("-");
+    row.push_back("-");
+    return;
+  }
+  row.push_back(
+      p_value(paired(per_object(runs, "ours", a, kPsnr), per_object(runs, "ours", a - 1, kPsnr))));
+  row.push_back(
+      p_value(paired(per_object(runs, "ours", a, kSsim), per_object(runs, "ours", a - 1, kSsim))));
+}
+
+std::string mean_cell(const std::vector<Run>& runs, const char* experiment, int a,
+                      const Getter& get, int decimals) {
+  const auto v = values_of(per_object(runs, experiment, a, get));
+  return v.empty() ? "-" : format_fixed(mean_of(v), decimals);
+}
 
 std::string latex_escape(const std::string& s) {
   std::string out;
@@ -137,7 +167,15 @@ std::string to_latex(const Table& t) {
 
 std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig& c) {
   std::vector<Table> tables;
-  {
+  const bool images = c.image_metrics;
+  const std::string image_note =
+      images ? " PSNR (dB) / SSIM: a CPU radiance field trained on the planned views of the true "
+               "mesh, means over " +
+                   std::to_string(c.evaluation.test_views.count) + " novel views at " +
+                   std::to_string(c.evaluation.width) + "x" + std::to_string(c.evaluation.height) +
+                   " (the paper: Instant-NGP, 100 views, 640x480, generated priors)."
+             : std::string();
+  if (c.has_part("table1")) {
     Table t;
     t.name = "table1_alpha";
     t.caption =
@@ -147,7 +185,8 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
         ">= k planned views; "
         "mean widest baseline between two views of a voxel), not PSNR/SSIM. p: paired t-test "
         "against the previous "
-        "alpha (★: p < 0.05).";
+        "alpha (★: p < 0.05)." +
+        image_note;
     t.header = {"α",
                 "views",
                 "paper views",
@@ -160,6 +199,9 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                 "widest baseline (deg)",
                 "p seen ≥ 2",
                 "p baseline"};
+    if (images)
+      t.header.insert(t.header.end(),
+                      {"PSNR", "paper PSNR", "SSIM", "paper SSIM", "p PSNR", "p SSIM"});
     for (int a : c.alphas) {
       auto views = per_object(runs, "ours", a, kViews);
       std::vector<std::string> row{std::to_string(a),
@@ -181,11 +223,12 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
         row.push_back(p_value(paired(per_object(runs, "ours", a, kBaseline),
                                      per_object(runs, "ours", a - 1, kBaseline))));
       }
+      if (images) add_image_columns(row, runs, a, a == c.alphas.front());
       t.rows.push_back(row);
     }
     tables.push_back(t);
   }
-  {
+  if (c.has_part("ablation")) {
     Table t;
     t.name = "ablation_beta";
     t.caption =
@@ -193,7 +236,8 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
         "objects. "
         "Nearest-neighbour distances of the chosen views in metres; coverage proxies on the true "
         "mesh. "
-        "p: paired t-test of the minimum nearest-neighbour distance (★: p < 0.05).";
+        "p: paired t-test of the minimum nearest-neighbour distance (★: p < 0.05)." +
+        (images ? image_note + " p PSNR: paired t-test of PSNR, β* against β = 0." : "");
     t.header = {"α",
                 "β*",
                 "views β*",
@@ -207,6 +251,9 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                 "baseline β* (deg)",
                 "baseline β=0 (deg)",
                 "p min NN"};
+    if (images)
+      t.header.insert(t.header.end(),
+                      {"PSNR β*", "PSNR β=0", "SSIM β*", "SSIM β=0", "p PSNR", "p SSIM"});
     const Getter beta = [](const Run& r) { return r.beta; };
     for (int a : c.alphas) {
       t.rows.push_back({std::to_string(a), mean_sd(values_of(per_object(runs, "ours", a, beta)), 2),
@@ -222,10 +269,20 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                         mean_sd(values_of(per_object(runs, "beta0", a, kBaseline)), 1),
                         p_value(paired(per_object(runs, "ours", a, kMinNn),
                                        per_object(runs, "beta0", a, kMinNn)))});
+      if (images)
+        t.rows.back().insert(t.rows.back().end(),
+                             {mean_sd(values_of(per_object(runs, "ours", a, kPsnr)), 2),
+                              mean_sd(values_of(per_object(runs, "beta0", a, kPsnr)), 2),
+                              mean_sd(values_of(per_object(runs, "ours", a, kSsim)), 4),
+                              mean_sd(values_of(per_object(runs, "beta0", a, kSsim)), 4),
+                              p_value(paired(per_object(runs, "ours", a, kPsnr),
+                                             per_object(runs, "beta0", a, kPsnr))),
+                              p_value(paired(per_object(runs, "ours", a, kSsim),
+                                             per_object(runs, "beta0", a, kSsim)))});
     }
     tables.push_back(t);
   }
-  {
+  if (c.has_part("baselines")) {
     Table t;
     t.name = "baselines";
     t.caption =
@@ -234,7 +291,8 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
         std::to_string(c.random_seeds) +
         " seeds) and a fixed hemisphere pattern (PRV-style, the authors' N-view patterns), all "
         "ordered by the same "
-        "path solver; mean over objects. Coverage proxies on the true mesh.";
+        "path solver; mean over objects. Coverage proxies on the true mesh." +
+        (images ? image_note + " p: paired t-tests of PSNR, ours against each baseline." : "");
     t.header = {"α",
                 "views",
                 "movement ours (m)",
@@ -247,6 +305,10 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                 "seen ≥ α random",
                 "seen ≥ α pattern",
                 "p seen ≥ α ours vs random"};
+    if (images)
+      t.header.insert(t.header.end(),
+                      {"PSNR ours", "PSNR random", "PSNR pattern", "SSIM ours", "SSIM random",
+                       "SSIM pattern", "p PSNR vs random", "p PSNR vs pattern"});
     for (int a : c.alphas) {
       t.rows.push_back(
           {std::to_string(a), mean_sd(values_of(per_object(runs, "ours", a, kViews)), 1),
@@ -261,10 +323,20 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
            format_fixed(mean_of(values_of(per_object(runs, "pattern", a, kShareAlpha))), 3),
            p_value(paired(per_object(runs, "ours", a, kShareAlpha),
                           per_object(runs, "random", a, kShareAlpha)))});
+      if (images)
+        t.rows.back().insert(
+            t.rows.back().end(),
+            {mean_cell(runs, "ours", a, kPsnr, 2), mean_cell(runs, "random", a, kPsnr, 2),
+             mean_cell(runs, "pattern", a, kPsnr, 2), mean_cell(runs, "ours", a, kSsim, 4),
+             mean_cell(runs, "random", a, kSsim, 4), mean_cell(runs, "pattern", a, kSsim, 4),
+             p_value(
+                 paired(per_object(runs, "ours", a, kPsnr), per_object(runs, "random", a, kPsnr))),
+             p_value(paired(per_object(runs, "ours", a, kPsnr),
+                            per_object(runs, "pattern", a, kPsnr)))});
     }
     tables.push_back(t);
   }
-  {
+  if (c.has_part("prior")) {
     Table t;
     t.name = "prior_quality";
     t.caption = "Prior quality (the paper's failure case): plans at alpha " +
@@ -273,9 +345,12 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
                 "coarse blobby "
                 "geometry), all evaluated on the true mesh; mean ± sd over objects. p: paired "
                 "t-test of seen ≥ α "
-                "against planning on the truth (★: p < 0.05).";
+                "against planning on the truth (★: p < 0.05)." +
+                (images ? image_note + " p PSNR: paired t-test of PSNR against the truth." : "");
     t.header = {"prior",    "views",    "movement (m)",          "seen ≥ 1",
                 "seen ≥ 2", "seen ≥ α", "widest baseline (deg)", "p seen ≥ α"};
+    if (images) t.header.insert(t.header.end(), {"PSNR", "p PSNR"});
+    const auto truth_psnr = per_object(runs, "ours", c.prior_alpha, kPsnr);
     const auto truth_share = per_object(runs, "ours", c.prior_alpha, kShareAlpha);
     t.rows.push_back(
         {"true mesh", mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kViews)), 1),
@@ -284,6 +359,7 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
          mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kShare2)), 3),
          mean_sd(values_of(truth_share), 3),
          mean_sd(values_of(per_object(runs, "ours", c.prior_alpha, kBaseline)), 1), "-"});
+    if (images) t.rows.back().insert(t.rows.back().end(), {mean_sd(values_of(truth_psnr), 2), "-"});
     for (const std::string& spec : c.degradations) {
       const auto share = per_object(runs, "prior", c.prior_alpha, kShareAlpha, spec);
       t.rows.push_back(
@@ -294,6 +370,11 @@ std::vector<Table> paper_tables(const std::vector<Run>& runs, const PaperConfig&
            mean_sd(values_of(share), 3),
            mean_sd(values_of(per_object(runs, "prior", c.prior_alpha, kBaseline, spec)), 1),
            p_value(paired(share, truth_share))});
+      if (images) {
+        const auto psnr = per_object(runs, "prior", c.prior_alpha, kPsnr, spec);
+        t.rows.back().insert(t.rows.back().end(),
+                             {mean_sd(values_of(psnr), 2), p_value(paired(psnr, truth_psnr))});
+      }
     }
     tables.push_back(t);
   }

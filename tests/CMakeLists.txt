@@ -30,6 +30,8 @@ add_executable(osvp_tests
   image_metrics_test.cpp
   radiance_field_test.cpp
   test_views_test.cpp
+  reconstruction_evaluation_test.cpp
+  evaluate_cli_test.cpp
   study_test.cpp
   bad_input_catalogue_test.cpp
   time_limit_test.cpp

@@ -85,6 +85,22 @@ void write_inputs(const TempDir& d) {
   write_text(d.file("unknown_key.json"),
              "{\n  \"objects\": \"builtin:sphere\",\n  \"colour\": 3\n}\n");
   write_text(d.file("broken.json"), "{\n  \"objects\": [\"builtin:sphere\",\n");
+  // Plans for osvp evaluate: one frame at (0, 0, 3) looking down (transforms.json only), and
+  // the same with a plan.json naming a candidate view file that is not there.
+  const std::string transforms =
+      "{\"w\": 64, \"h\": 48, \"fl_x\": 60, \"fl_y\": 60, \"cx\": 32, \"cy\": 24,\n"
+      " \"frames\": [{\"file_path\": \"images/view_000.png\",\n"
+      "   \"transform_matrix\": [[1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 3], [0, 0, 0, 1]]}]}\n";
+  std::filesystem::create_directories(d.file("evalplan"));
+  write_text(d.file("evalplan/transforms.json"), transforms);
+  std::filesystem::create_directories(d.file("lost"));
+  write_text(d.file("lost/transforms.json"), transforms);
+  write_text(d.file("lost/plan.json"),
+             "{\"parameters\": {\"views\": \"gone.txt\", \"view_radius\": 3}}\n");
+  std::filesystem::create_directories(d.file("mine"));
+  write_text(d.file("mine/notes.txt"), "a user's file\n");
+  write_text(d.file("noframes.json"), "{\"w\": 64, \"h\": 48, \"fl_x\": 60, \"fl_y\": 60, "
+             "\"cx\": 32, \"cy\": 24, \"frames\": []}\n");
   // An output path whose parent is a regular file.
   write_text(d.file("file"), "not a folder\n");
 }
@@ -191,7 +207,9 @@ const CatalogueCase kCases[] = {
      "osvp: error: {D}/overflow.json: invalid JSON: number overflow parsing '1e400'", ""},
     // Study files.
     {"study_unknown_key", "study {D}/unknown_key.json -o {D}/out.csv", 1,
-     "osvp: error: {D}/unknown_key.json:3: colour: unknown key (known: objects, alphas, beta_modes, solvers, planners, seeds, count, time_limit, total_time_limit, move_budget, views, grid, view_radius, object_radius, visibility, filter, filter_threshold, initial_view, presolve, optimal_probes, edge_model, obstacle_radius, pattern, instance_filter, instance_demands, evaluate)", "{D}/out.csv"},
+     "osvp: error: {D}/unknown_key.json:3: colour: unknown key (known: objects, alphas, beta_modes, solvers, planners, seeds, count, time_limit, total_time_limit, move_budget, views, grid, view_radius, object_radius, visibility, filter, filter_threshold, initial_view, presolve, optimal_probes, edge_model, obstacle_radius, pattern, instance_filter, instance_demands, evaluate, image_metrics, evaluate_test_views, evaluate_width, evaluate_height, evaluate_iterations, evaluate_grid)", "{D}/out.csv"},
+    {"study_bad_image_metrics", "study --objects builtin:sphere --evaluate nerf -o {D}/out.csv", 1,
+     "osvp: error: --evaluate: 'nerf' is not one of none, radiance-field", "{D}/out.csv"},
     {"study_broken_json", "study {D}/broken.json -o {D}/out.csv", 1,
      "osvp: error: {D}/broken.json:2: invalid JSON: parse error: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal", "{D}/out.csv"},
     {"study_huge_grid", "study --objects builtin:sphere --alphas 1-100000 --seeds 1-100000 -o {D}/out.csv", 1,
@@ -225,6 +243,29 @@ const CatalogueCase kCases[] = {
      "osvp: error: --seed: must be a decimal integer from 0 to 18446744073709551615, not '-1' (see --help)", "{D}/plan"},
     {"zero_move_budget", "solve {T}/small-multicover.osvp --solver local-search --move-budget 0 --out {D}/out.json", 1,
      "osvp: error: --move-budget must be at least 1", "{D}/out.json"},
+    // osvp evaluate.
+    {"evaluate_plan_missing", "evaluate {D}/tetra.off {D}/none -o {D}/eval", 1,
+     "osvp: error: {D}/none: cannot open: No such file or directory", "{D}/eval"},
+    {"evaluate_mesh_missing", "evaluate {D}/nope.ply {D}/evalplan -o {D}/eval", 1,
+     "osvp: error: {D}/nope.ply: no such file", "{D}/eval"},
+    {"evaluate_mesh_nan_vertex", "evaluate {D}/nan.off {D}/evalplan -o {D}/eval", 1,
+     "osvp: error: {D}/nan.off: vertex 2 has a NaN or infinite coordinate", "{D}/eval"},
+    {"evaluate_plan_without_frames", "evaluate {D}/tetra.off {D}/noframes.json -o {D}/eval", 1,
+     "osvp: error: {D}/noframes.json: \"frames\" is empty", "{D}/eval"},
+    {"evaluate_candidate_file_missing", "evaluate {D}/tetra.off {D}/lost -o {D}/eval", 1,
+     "osvp: error: {D}/lost/plan.json: parameters.views: the candidate view file 'gone.txt' is not found (the test views must avoid the candidates)", "{D}/eval"},
+    {"evaluate_zero_width", "evaluate {D}/tetra.off {D}/evalplan --width 0 -o {D}/eval", 1,
+     "osvp: error: --width and --height must be >= 1", "{D}/eval"},
+    {"evaluate_zero_test_views", "evaluate {D}/tetra.off {D}/evalplan --test-views 0 -o {D}/eval", 1,
+     "osvp: error: --test-views must be >= 1", "{D}/eval"},
+    {"evaluate_negative_iterations", "evaluate {D}/tetra.off {D}/evalplan --iterations -5 -o {D}/eval", 1,
+     "osvp: error: --iterations must be >= 0 (0: the default)", "{D}/eval"},
+    {"evaluate_bad_seed", "evaluate {D}/tetra.off {D}/evalplan --seed x -o {D}/eval", 2,
+     "osvp: error: --seed: must be a decimal integer from 0 to 18446744073709551615, not 'x' (see --help)", "{D}/eval"},
+    {"evaluate_output_is_a_file", "evaluate {D}/tetra.off {D}/evalplan -o {D}/file", 1,
+     "osvp: error: {D}/file: the output must be a directory; a file of that name exists", ""},
+    {"evaluate_output_not_ours", "evaluate {D}/tetra.off {D}/evalplan --test-views 2 -o {D}/mine", 1,
+     "osvp: error: {D}/mine: holds 'notes.txt', which osvp evaluate did not write: give an empty or new -o DIR", ""},
     // Output paths.
     {"output_parent_is_a_file", "solve {T}/small-multicover.osvp --out {D}/file/out.json", 1,
      "osvp: error: {D}/file/out.json: cannot write: Not a directory", "{D}/file/out.json"},

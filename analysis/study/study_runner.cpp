@@ -2,6 +2,7 @@
 
 #include "analysis/capture/capture.hpp"
 #include "analysis/evaluation/coverage_proxies.hpp"
+#include "analysis/evaluation/plan_scene.hpp"
 #include "instances/mesh/degradation.hpp"
 
 #include <fcntl.h>
@@ -120,6 +121,16 @@ void run_mesh(const StudySpec& spec, const StudyRun& run, const LoadedObject& lo
         evaluate_views_on_voxels(*loaded.truth_voxels, positions, run.alpha.value_or(o.alpha), eo);
   }
   out.seconds_total = out.plan->seconds;
+  if (loaded.truth) {
+    const Deadline clock;
+    EvaluationSettings settings = spec.image_evaluation;
+    settings.field.seed = run.seed;
+    out.images = evaluate_reconstruction(
+        scene_of_plan(*out.plan, *loaded.truth), settings,
+        [interrupt](const EvaluationProgress&) { throw_if_interrupted(interrupt); });
+    out.seconds_evaluate = clock.elapsed();
+    *out.seconds_total += *out.seconds_evaluate;
+  }
   if (run.planner != PlannerKind::kOptimized) {
     out.status = "planned";
     return;
@@ -195,6 +206,9 @@ std::string one_line(const RunOutcome& o) {
   if (o.plan)
     s += ", " + std::to_string(o.plan->views.size()) + " views, " +
          format_fixed(o.plan->movement_cost_m(), 3) + " m";
+  if (o.images)
+    s += ", PSNR " + format_fixed(o.images->psnr_mean, 2) + " dB, SSIM " +
+         format_fixed(o.images->ssim_mean, 4);
   if (o.status == "failed" || o.status == "skipped" || o.status == "check-failed")
     s += ": " + o.message;
   return s;
@@ -214,9 +228,11 @@ std::vector<LoadedObject> load_study_objects(const StudySpec& spec) {
         loaded.prior = std::make_shared<const TriangleMesh>(degrade_mesh(mesh, object.degrade));
         loaded.name += "~" + object.degrade;
       }
+      const TriangleMesh truth = object.truth.empty() ? mesh : load_mesh_source(object.truth);
+      if (spec.image_metrics == ImageMetrics::kRadianceField)
+        loaded.truth = std::make_shared<const TriangleMesh>(truth);
       if (spec.evaluate) {
         // The truth in the plan's frame: the same rotation, then its own normalization.
-        const TriangleMesh truth = object.truth.empty() ? mesh : load_mesh_source(object.truth);
         const Eigen::Matrix3d rotation =
             frame_rotation(object.up, object.front, spec.plan.initial_view);
         loaded.truth_voxels = std::make_shared<const SurfaceVoxels>(voxelize_surface(

@@ -53,7 +53,8 @@ struct LoadedObject {
   bool has_geometry = true;
   std::shared_ptr<const TriangleMesh> prior;  // meshes with a degradation: what is planned on
   std::shared_ptr<const SurfaceVoxels> truth_voxels;  // meshes: the true surface, in the plan frame
-  std::optional<Instance> raw;                        // instance objects
+  std::shared_ptr<const TriangleMesh> truth;  // meshes with image metrics: the raw true mesh
+  std::optional<Instance> raw;                // instance objects
   double read_seconds = 0;
 };
 

@@ -182,6 +182,13 @@ const std::vector<StudyColumn>& study_columns() {
                     ? number(o.proxies->mean_nearest_view_distance * o.proxies->metres_per_unit)
                     : "";
        }},
+      // Image metrics (opt-in): a radiance field trained on the planned views of the truth.
+      {"psnr_mean", R::kResult,
+       "image metrics: mean PSNR (dB) over the test views of a radiance field trained on the "
+       "planned views of the true mesh (--evaluate radiance-field)",
+       [](const RunOutcome& o) { return o.images ? number(o.images->psnr_mean) : ""; }},
+      {"ssim_mean", R::kResult, "image metrics: mean SSIM over the test views",
+       [](const RunOutcome& o) { return o.images ? number(o.images->ssim_mean) : ""; }},
       {"checker", R::kResult,
        "the independent checker on the model and solution: ok or the first violation",
        [](const RunOutcome& o) { return o.checker; }},
@@ -195,7 +202,9 @@ const std::vector<StudyColumn>& study_columns() {
        [](const RunOutcome& o) { return number(o.seconds_solve); }},
       {"time_path_s", R::kTime, "the shortest path",
        [](const RunOutcome& o) { return number(o.seconds_path); }},
-      {"time_total_s", R::kTime, "the whole run",
+      {"time_evaluate_s", R::kTime, "the image metrics (renders, training, metrics)",
+       [](const RunOutcome& o) { return number(o.seconds_evaluate); }},
+      {"time_total_s", R::kTime, "the whole run (with the image metrics)",
        [](const RunOutcome& o) { return number(o.seconds_total); }},
       // Parameters to reproduce the row.
       {"view_set", R::kParameter, "candidate views: N (Tammes) or a file",
@@ -254,6 +263,20 @@ const std::vector<StudyColumn>& study_columns() {
        "pattern baseline: directions file or folder of N.txt (empty: Tammes pattern)",
        [](const RunOutcome& o) {
          return o.run->planner == PlannerKind::kPattern ? o.spec->pattern.written : std::string();
+       }},
+      {"image_metrics", R::kParameter, "image metrics: radiance-field, or empty (none)",
+       [](const RunOutcome& o) { return o.images ? std::string("radiance-field") : ""; }},
+      {"evaluate_test_views", R::kParameter, "image metrics: novel test views",
+       [](const RunOutcome& o) {
+         return o.images ? std::to_string(o.images->test_views.size()) : "";
+       }},
+      {"evaluate_width", R::kParameter, "image metrics: image width (pixels)",
+       [](const RunOutcome& o) { return o.images ? std::to_string(o.images->camera.width) : ""; }},
+      {"evaluate_height", R::kParameter, "image metrics: image height (pixels)",
+       [](const RunOutcome& o) { return o.images ? std::to_string(o.images->camera.height) : ""; }},
+      {"evaluate_iterations", R::kParameter, "image metrics: training iterations of the field",
+       [](const RunOutcome& o) {
+         return o.images ? std::to_string(o.images->field.iterations) : "";
        }},
       // What produced the row.
       {"osvp_version", R::kVersion, "osvp version",

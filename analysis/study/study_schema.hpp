@@ -10,6 +10,7 @@
 #pragma once
 
 #include "analysis/evaluation/coverage_proxies.hpp"
+#include "analysis/evaluation/reconstruction_evaluation.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -46,6 +47,8 @@ struct RunOutcome {
   std::string checker;                   // "ok", the checker's problem, "" when nothing to check
   std::optional<double> seconds_instance, seconds_solve, seconds_path, seconds_total;
   std::optional<CoverageProxies> proxies;  // mesh plans: geometric proxies on the true mesh
+  std::optional<EvaluationResult> images;  // mesh plans with image metrics: PSNR, SSIM
+  std::optional<double> seconds_evaluate;  // the image evaluation
 
   // The model and the solution the run's claims are about (nullptr for baselines and failures).
   [[nodiscard]] const Instance* solved_model() const;

@@ -34,18 +34,47 @@ std::string beta_mode_name(BetaMode mode) {
 }
 
 const std::vector<std::string>& study_keys() {
-  static const std::vector<std::string> keys = {
-      "objects",          "alphas",          "beta_modes", "solvers",
-      "planners",         "seeds",           "count",      "time_limit",
-      "total_time_limit", "move_budget",     "views",      "grid",
-      "view_radius",      "object_radius",   "visibility", "filter",
-      "filter_threshold", "initial_view",    "presolve",   "optimal_probes",
-      "edge_model",       "obstacle_radius", "pattern",    "instance_filter",
-      "instance_demands", "evaluate"};
+  static const std::vector<std::string> keys = {"objects",
+                                                "alphas",
+                                                "beta_modes",
+                                                "solvers",
+                                                "planners",
+                                                "seeds",
+                                                "count",
+                                                "time_limit",
+                                                "total_time_limit",
+                                                "move_budget",
+                                                "views",
+                                                "grid",
+                                                "view_radius",
+                                                "object_radius",
+                                                "visibility",
+                                                "filter",
+                                                "filter_threshold",
+                                                "initial_view",
+                                                "presolve",
+                                                "optimal_probes",
+                                                "edge_model",
+                                                "obstacle_radius",
+                                                "pattern",
+                                                "instance_filter",
+                                                "instance_demands",
+                                                "evaluate",
+                                                "image_metrics",
+                                                "evaluate_test_views",
+                                                "evaluate_width",
+                                                "evaluate_height",
+                                                "evaluate_iterations",
+                                                "evaluate_grid"};
   return keys;
 }
 
+std::string image_metrics_name(ImageMetrics metrics) {
+  return metrics == ImageMetrics::kNone ? "none" : "radiance-field";
+}
+
 std::string study_flag_name(const std::string& key) {
+  if (key == "image_metrics") return "--evaluate";
   std::string flag = "--" + key;
   std::replace(flag.begin(), flag.end(), '_', '-');
   return flag;
@@ -380,6 +409,31 @@ void read_axes(const SpecReader& r, StudySpec& spec) {
                      std::to_string(kMaxStudyRuns));
 }
 
+void read_image_metrics(const SpecReader& r, StudySpec& spec) {
+  if (r.has("image_metrics"))
+    spec.image_metrics = r.choice<ImageMetrics>(
+        "image_metrics", r.string("image_metrics"),
+        {{"none", ImageMetrics::kNone}, {"radiance-field", ImageMetrics::kRadianceField}});
+  EvaluationSettings& e = spec.image_evaluation;
+  const auto bounded = [&](const char* key, std::int64_t lo, std::int64_t hi, int& value) {
+    if (!r.has(key)) return;
+    const std::int64_t v = r.integer(key);
+    if (v < lo || v > hi)
+      r.fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    value = static_cast<int>(v);
+  };
+  bounded("evaluate_test_views", 1, 100000, e.test_views.count);
+  bounded("evaluate_width", 1, 100000, e.width);
+  bounded("evaluate_height", 1, 100000, e.height);
+  bounded("evaluate_iterations", 0, 100000000, e.field.iterations);
+  int grid = 0;
+  bounded("evaluate_grid", 2, 512, grid);
+  if (grid > 0) {
+    e.field.grid_sizes = {grid};
+    e.field.grid_growth_at.clear();
+  }
+}
+
 void read_parameters(const SpecReader& r, StudySpec& spec) {
   PlanOptions& o = spec.plan;
   if (r.has("time_limit")) o.time_limit_seconds = r.positive("time_limit");
@@ -431,6 +485,7 @@ void read_parameters(const SpecReader& r, StudySpec& spec) {
   if (r.has("presolve")) o.presolve = r.boolean("presolve");
   if (r.has("optimal_probes")) o.optimal_probes = r.boolean("optimal_probes");
   if (r.has("evaluate")) spec.evaluate = r.boolean("evaluate");
+  read_image_metrics(r, spec);
   if (r.has("edge_model"))
     o.edge_model = r.choice<EdgeModel>(
         "edge_model", r.string("edge_model"),
@@ -496,6 +551,16 @@ nlohmann::ordered_json study_spec_to_json(const StudySpec& spec) {
                               : nlohmann::ordered_json("inf");
   j["move_budget"] = spec.move_budget;
   j["evaluate"] = spec.evaluate;
+  // Only when asked for, so that the identity of a study without image metrics stays as it was.
+  if (spec.image_metrics != ImageMetrics::kNone) {
+    j["image_metrics"] = image_metrics_name(spec.image_metrics);
+    const EvaluationSettings& e = spec.image_evaluation;
+    j["evaluate_test_views"] = e.test_views.count;
+    j["evaluate_width"] = e.width;
+    j["evaluate_height"] = e.height;
+    j["evaluate_iterations"] = e.field.iterations;
+    j["evaluate_grid"] = e.field.grid_sizes;
+  }
   j["views"] = spec.views.written;
   j["grid"] = o.grid;
   j["view_radius"] = o.view_radius;

@@ -34,13 +34,20 @@
 #include <string>
 #include <vector>
 
+#include "analysis/evaluation/reconstruction_evaluation.hpp"
 #include "analysis/plan/planner.hpp"
 #include "formulations/formulation.hpp"
 
 namespace osvp {
 
 enum class ObjectKind { kMesh, kInstance };
-std::string object_kind_name(ObjectKind kind);  // "mesh", "instance"
+
+// Image metrics of mesh plans (opt-in, `--evaluate radiance-field`): none, or the PSNR and SSIM
+// of a radiance field trained on the plan's views of the true mesh
+// (analysis/evaluation/reconstruction_evaluation.hpp), with the run's seed.
+enum class ImageMetrics { kNone, kRadianceField };
+std::string image_metrics_name(ImageMetrics metrics);  // "none", "radiance-field"
+std::string object_kind_name(ObjectKind kind);         // "mesh", "instance"
 
 // Beta for a run: searched on the paper's grid, searched on the exact breakpoints, or none (0).
 enum class BetaMode { kGrid, kExact, kNone };
@@ -76,6 +83,10 @@ struct StudySpec {
   std::int32_t count = 0;         // baselines: fixed count when !matched_count
   std::int64_t move_budget = -1;  // local search: moves per solve (< 0: until the time limit)
   bool evaluate = true;           // coverage proxies of every mesh plan on its true mesh
+  // Image metrics of every mesh plan on its true mesh (keys image_metrics, evaluate_test_views,
+  // evaluate_width, evaluate_height, evaluate_iterations); the field's seed is the run's.
+  ImageMetrics image_metrics = ImageMetrics::kNone;
+  EvaluationSettings image_evaluation;
   // Every other plan parameter (grid, radii, visibility, filter, initial view, time limits,
   // presolve, path model); mesh, views, pattern file, alpha, solver, seed, beta, planner and
   // count are set per run.
@@ -97,7 +108,7 @@ struct StudySource {
 
 // The keys a study accepts, in documentation order.
 const std::vector<std::string>& study_keys();
-// "beta_modes" -> "--beta-modes".
+// "beta_modes" -> "--beta-modes"; "image_metrics" -> "--evaluate".
 std::string study_flag_name(const std::string& key);
 
 // Reads a study from a JSON object of study keys; throws InputError "FILE:LINE: key: problem" or

@@ -65,6 +65,10 @@ TextTable objects_table(const StudyTables& t, bool full) {
     out.header.insert(out.header.begin() + 7, "with_selection");
     out.header.insert(out.header.begin() + 9, "failed");
   }
+  if (t.image_metrics) {
+    out.header.push_back(full ? "mean_psnr_db" : "PSNR (dB)");
+    out.header.push_back(full ? "mean_ssim" : "SSIM");
+  }
   out.numeric.assign(out.header.size(), true);
   for (std::size_t k = 0; k < (full ? 6u : 5u); ++k) out.numeric[k] = false;
   std::string last;
@@ -89,6 +93,10 @@ TextTable objects_table(const StudyTables& t, bool full) {
       row.insert(row.begin() + 7, std::to_string(r.with_selection));
       row.insert(row.begin() + 9, std::to_string(r.failed));
     }
+    if (t.image_metrics) {
+      row.push_back(cell(r.mean_psnr, 2, full));
+      row.push_back(cell(r.mean_ssim, 4, full));
+    }
     const std::string instance = r.object + "\n" + r.alpha + "\n" + r.beta_mode;
     out.group_start.push_back(!out.rows.empty() && instance != last);
     last = instance;
@@ -107,12 +115,21 @@ TextTable summary_table(const StudyTables& t, bool full) {
                 "optimal runs",
                 full ? "mean gap to best bound" : "mean gap to best bound (%)",
                 full ? "geo. mean time (s)" : "sgm time (s)"};
-  out.numeric = {false, false, true, true, true, true, true, true};
+  if (t.image_metrics) {
+    out.header.push_back(full ? "mean_psnr_db" : "PSNR (dB)");
+    out.header.push_back(full ? "mean_ssim" : "SSIM");
+  }
+  out.numeric.assign(out.header.size(), true);
+  out.numeric[0] = out.numeric[1] = false;
   for (const BackendSummary& s : t.summary) {
     out.rows.push_back({s.planner, or_dash(s.solver, full), std::to_string(s.instances),
                         optimality(s.planner, s.instances_optimal, full), std::to_string(s.runs),
                         optimality(s.planner, s.runs_optimal, full), percent(s.mean_gap, full),
                         cell(s.geomean_seconds, 3, full)});
+    if (t.image_metrics) {
+      out.rows.back().push_back(cell(s.mean_psnr, 2, full));
+      out.rows.back().push_back(cell(s.mean_ssim, 4, full));
+    }
     out.group_start.push_back(false);
   }
   return out;
@@ -197,7 +214,12 @@ std::string note(const StudyTables& t) {
          "every run of the "
          "instance proved optimal. Baselines (random, pattern) solve no model; their solver and "
          "beta mode are "
-         "those of the ours run whose view count they match.";
+         "those of the ours run whose view count they match." +
+         (t.image_metrics ? std::string(" PSNR, SSIM: means over the test views of a radiance "
+                                        "field trained on the planned views of the true mesh "
+                                        "(osvp evaluate), averaged over the runs (summary: over "
+                                        "the instances).")
+                          : std::string());
 }
 
 }  // namespace

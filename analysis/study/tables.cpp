@@ -55,9 +55,12 @@ struct Columns {
         bound(csv.column("bound")),
         views(csv.column("views")),
         movement_m(csv.column("movement_cost_m")),
-        seconds(csv.column("time_solve_s")) {}
+        seconds(csv.column("time_solve_s")),
+        psnr(csv.find_column("psnr_mean")),
+        ssim(csv.find_column("ssim_mean")) {}
   std::size_t object, object_name, planner, solver, alpha, beta_mode, beta, status, objective,
       bound, views, movement_m, seconds;
+  std::optional<std::size_t> psnr, ssim;  // absent in CSVs of studies before image metrics
 };
 
 // A numeric field: nullopt when empty; "inf" is infinity; anything else must be a number.
@@ -94,7 +97,7 @@ std::map<ModelKey, double> best_bounds(const CsvTable& csv, const Columns& c) {
 }
 
 struct RowValues {
-  std::vector<double> objectives, gaps, views, movement, seconds;
+  std::vector<double> objectives, gaps, views, movement, seconds, psnr, ssim;
   std::vector<ModelKey> models;
 };
 
@@ -111,13 +114,15 @@ BackendRow finish_row(BackendRow row, RowValues& v, const std::map<ModelKey, dou
   row.mean_movement_m = mean(v.movement);
   row.mean_seconds = mean(v.seconds);
   row.geomean_seconds = shifted_geometric_mean(v.seconds, shift);
+  row.mean_psnr = mean(v.psnr);
+  row.mean_ssim = mean(v.ssim);
   return row;
 }
 
 std::vector<BackendSummary> summarize(const std::vector<BackendRow>& rows, double shift) {
   std::vector<BackendSummary> out;
   std::map<EntryKey, std::size_t> index;
-  std::vector<std::vector<double>> gaps, seconds;
+  std::vector<std::vector<double>> gaps, seconds, psnr, ssim;
   for (const BackendRow& row : rows) {
     const EntryKey key{row.planner, row.solver};
     auto [it, inserted] = index.emplace(key, out.size());
@@ -128,6 +133,8 @@ std::vector<BackendSummary> summarize(const std::vector<BackendRow>& rows, doubl
       out.push_back(s);
       gaps.emplace_back();
       seconds.emplace_back();
+      psnr.emplace_back();
+      ssim.emplace_back();
     }
     BackendSummary& s = out[it->second];
     ++s.instances;
@@ -136,10 +143,14 @@ std::vector<BackendSummary> summarize(const std::vector<BackendRow>& rows, doubl
     s.runs_optimal += row.optimal;
     if (row.mean_gap) gaps[it->second].push_back(*row.mean_gap);
     if (row.mean_seconds) seconds[it->second].push_back(*row.mean_seconds);
+    if (row.mean_psnr) psnr[it->second].push_back(*row.mean_psnr);
+    if (row.mean_ssim) ssim[it->second].push_back(*row.mean_ssim);
   }
   for (std::size_t k = 0; k < out.size(); ++k) {
     out[k].mean_gap = mean(gaps[k]);
     out[k].geomean_seconds = shifted_geometric_mean(seconds[k], shift);
+    out[k].mean_psnr = mean(psnr[k]);
+    out[k].mean_ssim = mean(ssim[k]);
   }
   return out;
 }
@@ -190,6 +201,10 @@ StudyTables compute_study_tables(const CsvTable& csv, const StudyTableOptions& o
     if (const auto v = field_number(csv, k, c.views)) values.views.push_back(*v);
     if (const auto m = field_number(csv, k, c.movement_m)) values.movement.push_back(*m);
     if (const auto s = field_number(csv, k, c.seconds)) values.seconds.push_back(*s);
+    if (c.psnr)
+      if (const auto p = field_number(csv, k, *c.psnr)) values.psnr.push_back(*p);
+    if (c.ssim)
+      if (const auto q = field_number(csv, k, *c.ssim)) values.ssim.push_back(*q);
   }
   StudyTables tables;
   tables.time_shift_seconds = options.time_shift_seconds;
@@ -199,6 +214,8 @@ StudyTables compute_study_tables(const CsvTable& csv, const StudyTableOptions& o
       tables.rows.push_back(finish_row(row, values, bounds, options.time_shift_seconds));
     }
   tables.summary = summarize(tables.rows, options.time_shift_seconds);
+  for (const BackendRow& row : tables.rows)
+    if (row.mean_psnr || row.mean_ssim) tables.image_metrics = true;
   return tables;
 }
 

@@ -10,11 +10,14 @@
 //   models, and a bound of one says nothing about the other. The best bound shown is B when all
 //   the row's runs solved one model;
 //   mean views and movement (m);
+//   mean PSNR and SSIM of the image metrics (psnr_mean, ssim_mean; studies run with
+//   --evaluate radiance-field), over the runs that have them;
 //   mean and geometric mean of the runtime, time_solve_s (formulation, beta search and solve:
 //   what the back ends differ in; building the instance is the same for all).
 // The summary has one row per (planner, solver): instances with runs, instances solved to
 // optimality (every run optimal), runs, optimal runs, the mean over instances of the row's mean
-// gap, and the geometric mean over instances of the row's mean runtime.
+// gap, the geometric mean over instances of the row's mean runtime, and the mean over instances
+// of the row's mean PSNR and SSIM (when the study has image metrics).
 //
 // Geometric means of times are shifted, exp(mean(log(t + s))) - s with s = 1 s by default, as
 // in MIP benchmarking: a plain geometric mean lets millisecond runs dominate. With s = 0 it is
@@ -44,18 +47,21 @@ struct BackendRow {
   std::optional<double> mean_objective, median_objective, best_bound, mean_gap;
   std::optional<double> mean_views, mean_movement_m;
   std::optional<double> mean_seconds, geomean_seconds;
+  std::optional<double> mean_psnr, mean_ssim;
 };
 
 struct BackendSummary {
   std::string planner, solver;
   std::int64_t instances = 0, instances_optimal = 0, runs = 0, runs_optimal = 0;
   std::optional<double> mean_gap, geomean_seconds;
+  std::optional<double> mean_psnr, mean_ssim;
 };
 
 struct StudyTables {
   std::vector<BackendRow> rows;
   std::vector<BackendSummary> summary;
   double time_shift_seconds = 1.0;
+  bool image_metrics = false;  // some row has PSNR / SSIM (the tables then show them)
 };
 
 // Throws InputError naming the file and line for a missing column or a malformed number.
