@@ -15,6 +15,13 @@ add_library(osvp_analysis STATIC
   checker.cpp
   data_root.cpp
   evaluation/coverage_proxies.cpp
+  evaluation/image_metrics.cpp
+  evaluation/radiance_field.cpp
+  evaluation/radiance_field_kernels.cpp
+  evaluation/evaluation_outputs.cpp
+  evaluation/plan_scene.cpp
+  evaluation/reconstruction_evaluation.cpp
+  evaluation/test_views.cpp
   path/edge_cost.cpp
   path/open_path.cpp
   path/path_branch_and_bound.cpp

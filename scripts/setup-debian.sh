@@ -12,6 +12,8 @@ packages=(
   libembree-dev
   # independent solvers the tests run on exported files
   coinor-cbc glpk-utils
+  # the independent SSIM the tests compare with (scikit-image)
+  python3 python3-numpy python3-skimage
   # fuzzing and sanitizers, formatting
   clang-14 libclang-rt-14-dev clang-format
   # paper figures
