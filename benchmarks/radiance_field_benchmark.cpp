@@ -82,7 +82,7 @@ double cpu_seconds() {
 }
 
 struct Evaluation {
-  double train_cpu_seconds = 0;
+  double train_cpu_seconds = 0, render_cpu_seconds = 0;
   double train_seconds = 0, render_seconds = 0, metric_seconds = 0;
   double psnr = 0, ssim = 0, worst_psnr = 1e9;
   RadianceFieldReport report;
@@ -97,9 +97,11 @@ Evaluation evaluate(const std::vector<PosedImage>& training, const std::vector<P
       bench::seconds_of([&] { field.emplace(RadianceField::train(training, options)); });
   e.train_cpu_seconds = cpu_seconds() - cpu;
   std::vector<RgbImage> renders;
+  const double render_cpu = cpu_seconds();
   e.render_seconds = bench::seconds_of([&] {
     for (const auto& v : test) renders.push_back(field->render(v.camera, v.pose));
   });
+  e.render_cpu_seconds = cpu_seconds() - render_cpu;
   e.metric_seconds = bench::seconds_of([&] {
     for (std::size_t i = 0; i < test.size(); ++i) {
       const double p = psnr(test[i].image, renders[i]);
@@ -123,13 +125,15 @@ std::string grids(const RadianceFieldOptions& o) {
 void print_row(const std::string& mesh, const std::string& setting, int k, double render_train,
                const Evaluation& e, const RadianceFieldOptions& o) {
   std::printf(
-      "| %s | %s | %d | %d | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | "
+      "| %s | %s | %d | %d | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.4f | "
+      "%.2f | "
       "%.4f | "
       "%.3f | %.0f |\n",
       mesh.c_str(), setting.c_str(), k, e.report.iterations, grids(o).c_str(), render_train,
-      e.train_seconds, e.train_cpu_seconds, e.render_seconds, e.metric_seconds,
-      render_train + e.train_seconds + e.render_seconds + e.metric_seconds, e.psnr, e.ssim,
-      e.worst_psnr, e.report.final_loss, e.report.occupied_share, e.report.samples_per_ray);
+      e.train_seconds, e.train_cpu_seconds, e.render_seconds, e.render_cpu_seconds,
+      e.metric_seconds, render_train + e.train_seconds + e.render_seconds + e.metric_seconds,
+      e.psnr, e.ssim, e.worst_psnr, e.report.final_loss, e.report.occupied_share,
+      e.report.samples_per_ray);
   std::fflush(stdout);
 }
 
@@ -185,7 +189,7 @@ int main(int argc, char** argv) {
         "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | test "
         "render s | "
         "metrics s | total s | PSNR | SSIM | worst PSNR | train MSE | occupied | samples/ray |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, mesh] : inputs) {
       const MeshRayCaster caster(coloured(normalize_mesh(mesh).mesh));
       std::vector<PosedImage> training, test;

@@ -140,6 +140,60 @@ TEST(RadianceField, AnalyticGradientMatchesFiniteDifferences) {
   EXPECT_GT(largest, 1e-2);
 }
 
+TEST(RadianceField, BlockSkippingRendersWhatTheCellTestRenders) {
+  // A 40^3 grid whose density is high only in a ball of radius 0.3 off the centre: most 8^3
+  // blocks are empty. Jumping over them must not change any ray's colour.
+  Grid grid;
+  grid.resolution = 40;
+  grid.bound = 1;
+  const float h = grid.spacing();
+  for (int z = 0; z < 40; ++z)
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) {
+        const Eigen::Vector3f p(-1 + h * x, -1 + h * y, -1 + h * z);
+        const bool inside = (p - Eigen::Vector3f(0.2f, -0.1f, 0.3f)).norm() < 0.3f;
+        grid.values.insert(grid.values.end(), {inside ? 3.0f : -20.0f, p.x(), p.y(), p.z()});
+      }
+  radiance_detail::Occupancy cells;
+  const int n = 39;
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        float largest = -1e9f;
+        for (int c = 0; c < 8; ++c)
+          largest = std::max(
+              largest,
+              grid.values[static_cast<std::size_t>(
+                  (((z + (c >> 2)) * 40 + y + ((c >> 1) & 1)) * 40 + x + (c & 1)) * kChannels)]);
+        cells.occupied.push_back(largest > -10 ? 1 : 0);
+      }
+  radiance_detail::Occupancy blocks = cells;
+  radiance_detail::fill_blocks(blocks, 40);
+  cells.blocks.assign(blocks.blocks.size(), 1);  // no block is skipped
+  int skipped_blocks = 0;
+  for (auto b : blocks.blocks) skipped_blocks += b == 0 ? 1 : 0;
+  EXPECT_GT(skipped_blocks, 80);  // of 125
+  radiance_detail::RaySettings settings;
+  settings.step = 0.5f * h;
+  settings.shift = 0;
+  Random random(3);
+  int hits = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3f origin(static_cast<float>(6 * random.uniform() - 3),
+                                 static_cast<float>(6 * random.uniform() - 3), 3);
+    const Eigen::Vector3f towards(static_cast<float>(0.8 * random.uniform()),
+                                  static_cast<float>(0.8 * random.uniform() - 0.5),
+                                  static_cast<float>(random.uniform() - 0.5));
+    const radiance_detail::Ray ray{origin, (towards - origin).normalized(),
+                                   static_cast<float>(random.uniform())};
+    const auto a = radiance_detail::render_ray(grid, cells, settings, ray);
+    const auto b = radiance_detail::render_ray(grid, blocks, settings, ray);
+    EXPECT_LT((a - b).norm(), 1e-6f) << "ray " << i;
+    hits += (a - settings.background).norm() > 0.1f ? 1 : 0;
+  }
+  EXPECT_GT(hits, 50);
+}
+
 TEST(RadianceField, BoxIntervalOfAxisRays) {
   float t0 = 0, t1 = 0;
   ASSERT_TRUE(radiance_detail::box_interval({{0, 0, -3}, {0, 0, 1}, 0.5f}, 1, t0, t1));

@@ -173,6 +173,7 @@ Occupancy compute_occupancy(const Grid& grid, float threshold, WorkerPool& pool)
       }
     }
   });
+  radiance_detail::fill_blocks(occupancy, r);
   return occupancy;
 }
 

@@ -56,7 +56,7 @@ struct PosedImage {
 struct RadianceFieldOptions {
   double bound = 1.05;  // half side of the modelled cube, object units
   Eigen::Vector3f background = Eigen::Vector3f(1, 1, 1);
-  static constexpr int kDefaultIterations = 2000;
+  static constexpr int kDefaultIterations = 1000;
   int iterations = 0;  // 0: kDefaultIterations
   std::uint64_t seed = 1;
   int threads = 0;  // 0 = all cores; results do not depend on it

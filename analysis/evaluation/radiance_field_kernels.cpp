@@ -59,13 +59,32 @@ void march(const Grid& grid, const Occupancy& occupancy, const RaySettings& sett
            const Ray& ray, Visit&& visit) {
   float t0 = 0, t1 = 0;
   if (!box_interval(ray, grid.bound, t0, t1)) return;
+  const bool skipping = !occupancy.occupied.empty();
+  const int cells = grid.resolution - 1, blocks = (cells + kBlock - 1) / kBlock;
+  const float h = grid.spacing();
   for (int k = 0;; ++k) {
     const float t = t0 + (static_cast<float>(k) + ray.jitter) * settings.step;
     if (t >= t1) return;
     const Cell cell = locate(grid, ray.origin + t * ray.direction);
-    if (!occupancy.occupied.empty() &&
-        occupancy.occupied[static_cast<std::size_t>(cell.index)] == 0)
+    if (!skipping) {
+      // every cell occupied
+    } else if (occupancy.occupied[static_cast<std::size_t>(cell.index)] == 0) {
+      const int c[3] = {cell.base % grid.resolution,
+                        (cell.base / grid.resolution) % grid.resolution, cell.z};
+      const int b[3] = {c[0] / kBlock, c[1] / kBlock, c[2] / kBlock};
+      if (occupancy.blocks[static_cast<std::size_t>((b[2] * blocks + b[1]) * blocks + b[0])] == 0) {
+        float exit = t1;
+        for (int a = 0; a < 3; ++a) {
+          const float d = ray.direction[a];
+          if (d == 0) continue;
+          const int face = d > 0 ? std::min((b[a] + 1) * kBlock, cells) : b[a] * kBlock;
+          exit = std::min(exit, (static_cast<float>(face) * h - grid.bound - ray.origin[a]) / d);
+        }
+        const float next = std::ceil((exit - t0) / settings.step - ray.jitter);
+        if (next > static_cast<float>(k + 1)) k = static_cast<int>(next) - 1;
+      }
       continue;
+    }
     float raw[kChannels];
     blend(grid, cell, raw);
     if (!visit(cell, raw)) return;
@@ -73,6 +92,19 @@ void march(const Grid& grid, const Occupancy& occupancy, const RaySettings& sett
 }
 
 }  // namespace
+
+void fill_blocks(Occupancy& occupancy, int resolution) {
+  const int cells = resolution - 1, blocks = (cells + kBlock - 1) / kBlock;
+  occupancy.blocks.assign(static_cast<std::size_t>(blocks) * static_cast<std::size_t>(blocks) *
+                              static_cast<std::size_t>(blocks),
+                          0);
+  for (int z = 0; z < cells; ++z)
+    for (int y = 0; y < cells; ++y)
+      for (int x = 0; x < cells; ++x)
+        if (occupancy.occupied[static_cast<std::size_t>((z * cells + y) * cells + x)] != 0)
+          occupancy.blocks[static_cast<std::size_t>(((z / kBlock) * blocks + y / kBlock) * blocks +
+                                                    x / kBlock)] = 1;
+}
 
 void sample_raw(const Grid& grid, const Eigen::Vector3f& p, float out[kChannels]) {
   blend(grid, locate(grid, p), out);

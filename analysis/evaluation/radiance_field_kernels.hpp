@@ -48,9 +48,16 @@ struct Grid {
 // empty when the largest raw density s of its 8 vertices is below a threshold: trilinear blending
 // cannot exceed the largest vertex and softplus is increasing, so every sample in an empty cell
 // has sigma below softplus(threshold + shift). Empty `occupied` means every cell is occupied.
+// Blocks of kBlock^3 cells (index (z nb + y) nb + x, nb = ceil((R-1) / kBlock)) are empty when all
+// their cells are; a ray jumps over an empty block to the first sample past its exit face, so
+// skipping visits the same samples as the cell test alone (up to rounding at block faces).
+inline constexpr int kBlock = 8;
 struct Occupancy {
   std::vector<std::uint8_t> occupied;
+  std::vector<std::uint8_t> blocks;  // empty when `occupied` is
 };
+// The block flags of `occupancy.occupied` for a grid of `resolution` vertices per side.
+void fill_blocks(Occupancy& occupancy, int resolution);
 
 struct RaySettings {
   float step = 0.01f;  // sample spacing, object units
