@@ -186,9 +186,9 @@ int main(int argc, char** argv) {
                 width, height, test_views, std::max(1u, std::thread::hardware_concurrency()),
                 static_cast<unsigned long long>(seed));
     std::printf(
-        "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | test "
-        "render s | "
-        "metrics s | total s | PSNR | SSIM | worst PSNR | train MSE | occupied | samples/ray |\n");
+        "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | "
+        "test render s | test render CPU s | metrics s | total s | PSNR | SSIM | worst PSNR | "
+        "train MSE | occupied | samples/ray |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, mesh] : inputs) {
       const MeshRayCaster caster(coloured(normalize_mesh(mesh).mesh));

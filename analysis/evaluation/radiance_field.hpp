@@ -6,7 +6,8 @@
 // Model. Inside the cube [-bound, bound]^3 (object units; the object is normalized to radius 1)
 // a grid of R^3 vertices stores a raw density s and a colour feature. Both are interpolated
 // trilinearly at a sample point x. Density sigma(x) = softplus(s(x) + shift); colour
-// c(x, d) = sigmoid(f(x)) (optionally with low-order spherical harmonics in the view direction d).
+// c(x) = sigmoid(f(x)), 3 features, view-independent: the ground truth is lit by a light fixed in
+// the world, so a surface point has one colour in every view (no spherical harmonics).
 // Volume rendering along a ray r(t) = o + t d with samples t_k, spacing delta_k:
 //   alpha_k = 1 - exp(-sigma_k delta_k),  T_k = prod_{j<k} (1 - alpha_j),
 //   C(r) = sum_k T_k alpha_k c_k + T_N * background,
@@ -14,6 +15,11 @@
 // total-variation regularizer on the grids; optimized with Adam on analytic gradients, the grid
 // grown coarse to fine, and an occupancy grid (updated from the density) lets rays skip empty
 // space.
+//
+// Costs: memory 16 floats per vertex of the final grid (value, gradient, two Adam moments; 134 MB
+// at 128^3); time per iteration O(rays_per_batch x samples per ray), where empty space costs one
+// byte test per skipped 8^3 block or cell. Training details in radiance_field.cpp; defaults and
+// their measured speed and convergence in benchmarks/radiance_field_benchmark.cpp.
 //
 // Determinism: the same views, options and seed give the same bits for any thread count (rays
 // are drawn from the seeded generator; per-ray gradients are accumulated in a fixed order).
