@@ -17,7 +17,8 @@
 //     (CPU / 2) plus metrics (5.2 s wall under load): inside the 60 s target, not the 20 s stretch.
 //   2x iterations: 86.7 CPU s, PSNR 27.00 dB (+0.43 dB: NOT converged to within 0.3 dB).
 //   1.5x final grid (192): 61.2 CPU s, PSNR 26.69 dB (+0.12 dB: the grid is converged).
-//   3 views: PSNR 15.64 dB, SSIM 0.7776.
+//   fewer views (same test views): 3: 15.64 dB / SSIM 0.7776, 6: 21.39 / 0.8772, 12: 25.16 /
+//   0.9233, 24: 26.57 / 0.9406.
 #include <cstdio>
 #include <ctime>
 #include <optional>
