@@ -8,6 +8,17 @@
 //   colour of the normalized vertex positions; lit by the fixed light of the ray caster (the same
 //   colour from every view) and composited on white. Training views: K hemisphere-spiral
 //   directions at radius 3; test views: N spiral directions with another phase (none coincide).
+//
+// Measured (osvp_bench_radiance_field --convergence --sweep, builtin mug, 24 views of 200x150,
+// 100 test views, seed 1) on the 2-core machine under a load average of ~18 (other jobs), so wall
+// seconds were 4-6x the CPU seconds; CPU seconds (all threads) are what the defaults cost:
+//   defaults (1000 iterations, 32-64-128, 4096 rays): train 43.8 CPU s, render 100 views 13.2 CPU s,
+//     PSNR 26.57 dB, SSIM 0.9406 (worst view 23.44 dB); ~29 s of wall time on 2 idle cores
+//     (CPU / 2) plus metrics (5.2 s wall under load): inside the 60 s target, not the 20 s stretch.
+//   2x iterations: 86.7 CPU s, PSNR 27.00 dB (+0.43 dB: NOT converged to within 0.3 dB).
+//   1.5x final grid (192): 61.2 CPU s, PSNR 26.69 dB (+0.12 dB: the grid is converged).
+//   fewer views (same test views): 3: 15.64 dB / SSIM 0.7776, 6: 21.39 / 0.8772, 12: 25.16 /
+//   0.9233, 24: 26.57 / 0.9406.
 #include <cstdio>
 #include <ctime>
 #include <optional>
@@ -82,7 +93,7 @@ double cpu_seconds() {
 }
 
 struct Evaluation {
-  double train_cpu_seconds = 0;
+  double train_cpu_seconds = 0, render_cpu_seconds = 0;
   double train_seconds = 0, render_seconds = 0, metric_seconds = 0;
   double psnr = 0, ssim = 0, worst_psnr = 1e9;
   RadianceFieldReport report;
@@ -97,9 +108,11 @@ Evaluation evaluate(const std::vector<PosedImage>& training, const std::vector<P
       bench::seconds_of([&] { field.emplace(RadianceField::train(training, options)); });
   e.train_cpu_seconds = cpu_seconds() - cpu;
   std::vector<RgbImage> renders;
+  const double render_cpu = cpu_seconds();
   e.render_seconds = bench::seconds_of([&] {
     for (const auto& v : test) renders.push_back(field->render(v.camera, v.pose));
   });
+  e.render_cpu_seconds = cpu_seconds() - render_cpu;
   e.metric_seconds = bench::seconds_of([&] {
     for (std::size_t i = 0; i < test.size(); ++i) {
       const double p = psnr(test[i].image, renders[i]);
@@ -123,13 +136,15 @@ std::string grids(const RadianceFieldOptions& o) {
 void print_row(const std::string& mesh, const std::string& setting, int k, double render_train,
                const Evaluation& e, const RadianceFieldOptions& o) {
   std::printf(
-      "| %s | %s | %d | %d | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.4f | %.2f | "
+      "| %s | %s | %d | %d | %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.4f | "
+      "%.2f | "
       "%.4f | "
       "%.3f | %.0f |\n",
       mesh.c_str(), setting.c_str(), k, e.report.iterations, grids(o).c_str(), render_train,
-      e.train_seconds, e.train_cpu_seconds, e.render_seconds, e.metric_seconds,
-      render_train + e.train_seconds + e.render_seconds + e.metric_seconds, e.psnr, e.ssim,
-      e.worst_psnr, e.report.final_loss, e.report.occupied_share, e.report.samples_per_ray);
+      e.train_seconds, e.train_cpu_seconds, e.render_seconds, e.render_cpu_seconds,
+      e.metric_seconds, render_train + e.train_seconds + e.render_seconds + e.metric_seconds,
+      e.psnr, e.ssim, e.worst_psnr, e.report.final_loss, e.report.occupied_share,
+      e.report.samples_per_ray);
   std::fflush(stdout);
 }
 
@@ -182,10 +197,10 @@ int main(int argc, char** argv) {
                 width, height, test_views, std::max(1u, std::thread::hardware_concurrency()),
                 static_cast<unsigned long long>(seed));
     std::printf(
-        "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | test "
-        "render s | "
-        "metrics s | total s | PSNR | SSIM | worst PSNR | train MSE | occupied | samples/ray |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "| mesh | setting | views | iterations | grids | render s | train s | train CPU s | "
+        "test render s | test render CPU s | metrics s | total s | PSNR | SSIM | worst PSNR | "
+        "train MSE | occupied | samples/ray |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const auto& [name, mesh] : inputs) {
       const MeshRayCaster caster(coloured(normalize_mesh(mesh).mesh));
       std::vector<PosedImage> training, test;
