@@ -4,6 +4,7 @@ add_library(osvp_analysis STATIC
   statistics/descriptive.cpp
   plan/plan_outputs.cpp
   plan/planner.cpp
+  plan/robot_frame.cpp
   capture/capture.cpp
   capture/png_image.cpp
   capture/ray_caster.cpp

@@ -20,7 +20,8 @@ struct PlanArgs {
   std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol",
               visibility = "fast";
   std::string up = "+z", front;
-  std::vector<double> rotate, initial_view;
+  std::vector<double> rotate, initial_view, object_pose;
+  std::string base_frame = "base_link";
   std::optional<double> beta;
   bool json = false;
   bool no_presolve = false;
@@ -58,7 +59,8 @@ void print_summary(const PlanResult& plan, const std::string& dir, std::ostream&
   for (const auto& t : plan.times) out << t.stage << " " << format_fixed(t.seconds, 3) << " | ";
   out << "total " << format_fixed(plan.seconds, 3) << " s\n";
   out << "outputs    " << dir
-      << "/{plan.json, transforms.json, views.ply, path.ply, prior.bt, plan.svg}\n";
+      << "/{plan.json, transforms.json, views.ply, path.ply, prior.bt, plan.svg"
+      << (o.object_pose ? ", poses.yaml}\n" : "}\n");
 }
 
 }  // namespace
@@ -108,6 +110,13 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--rotate", args->rotate,
                   "extra rotation of the mesh: RX RY RZ degrees (applied first, x then y then z)")
       ->expected(3);
+  cmd->add_option("--object-pose", args->object_pose,
+                  "the object's pose in the robot base frame: X Y Z [QW QX QY QZ] (metres, unit "
+                  "quaternion w first); adds base-frame poses to plan.json and writes poses.yaml")
+      ->expected(3, 7);
+  cmd->add_option("--base-frame", args->base_frame,
+                  "frame id of the robot base for --object-pose (poses.yaml)")
+      ->capture_default_str();
   add_seed_option(*cmd, o.seed, "random seed");
   cmd->add_option("--time-limit", o.time_limit_seconds, "per solve, seconds")
       ->capture_default_str();
@@ -177,6 +186,11 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
                  Eigen::AngleAxisd(args->rotate[1] * d, Eigen::Vector3d::UnitY()) *
                  Eigen::AngleAxisd(args->rotate[0] * d, Eigen::Vector3d::UnitX()))
                     .toRotationMatrix();
+      }
+      if (args->base_frame.empty()) throw InputError("--base-frame must not be empty");
+      if (!args->object_pose.empty()) {
+        options.object_pose = object_pose_from_values(args->object_pose);
+        options.object_pose->frame_id = args->base_frame;
       }
       options.mesh_rotation = frame_rotation(args->up, args->front, options.initial_view) * extra;
       const PlanResult plan = run_plan(options, &context.interrupted);

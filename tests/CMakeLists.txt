@@ -18,6 +18,7 @@ add_executable(osvp_tests
   lp_ipopt_test.cpp
   path_test.cpp
   plan_test.cpp
+  robot_frame_test.cpp
   statistics_test.cpp
   mesh_test.cpp
   views_test.cpp

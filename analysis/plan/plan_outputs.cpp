@@ -64,6 +64,12 @@ nlohmann::ordered_json parameters_json(const PlanOptions& o) {
   p["obstacle_radius"] = o.obstacle_radius;
   p["waypoint_step"] = o.waypoint_step;
   p["path_time_limit_s"] = o.path_time_limit_seconds;
+  if (o.object_pose) {
+    const Eigen::Quaterniond& q = o.object_pose->orientation;
+    p["object_pose"] = {{"position_m", vec(o.object_pose->position_m)},
+                        {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+                        {"frame_id", o.object_pose->frame_id}};
+  }
   return p;
 }
 
@@ -100,7 +106,19 @@ nlohmann::ordered_json plan_to_json(const PlanResult& plan) {
                      {"camera_to_world", matrix4(v.pose.camera_to_world.matrix())},
                      {"leg_cost", v.leg_length},
                      {"leg_cost_m", v.leg_length * m}});
+    if (o.object_pose) {
+      const Eigen::Isometry3d b = camera_to_base(*o.object_pose, v.pose.camera_to_world, m);
+      const Eigen::Quaterniond qb = Eigen::Quaterniond(b.linear()).normalized();
+      views.back()["position_base_m"] = vec(b.translation());
+      views.back()["quaternion_base"] = {qb.w(), qb.x(), qb.y(), qb.z()};
+      views.back()["camera_to_base"] = matrix4(b.matrix());
+    }
   }
+  if (o.object_pose)
+    j["robot_frame"] = {{"frame_id", o.object_pose->frame_id},
+                        {"units", "metres"},
+                        {"quaternion_order", "w x y z"},
+                        {"camera_to_base", "maps camera (OpenCV axes) to the robot base frame"}};
   j["camera_convention"] =
       "OpenCV: x right, y down, z towards the object; camera_to_world maps camera to object frame";
   j["movement_cost"] = plan.movement_cost();
@@ -183,6 +201,20 @@ std::string path_ply(const PlanResult& plan) {
         << '\n';
   for (std::size_t k = 1; k < w.size(); ++k) out << k - 1 << ' ' << k << '\n';
   return out.str();
+}
+
+std::string plan_poses_yaml(const PlanResult& plan) {
+  const PlanOptions& o = plan.options;
+  if (!o.object_pose) throw std::logic_error("plan_poses_yaml: the plan has no object pose");
+  std::vector<BaseFramePose> views;
+  for (std::size_t k = 0; k < plan.views.size(); ++k)
+    views.push_back(
+        {static_cast<std::int32_t>(k), plan.views[k].candidate,
+         camera_to_base(*o.object_pose, plan.views[k].pose.camera_to_world, o.object_radius_m)});
+  std::vector<Eigen::Vector3d> waypoints;
+  for (const auto& w : plan.waypoints)
+    waypoints.push_back(point_to_base(*o.object_pose, w, o.object_radius_m));
+  return poses_yaml(*o.object_pose, plan.built.instance.name, views, waypoints);
 }
 
 std::string plan_picture_svg(const PlanResult& plan) {
@@ -293,6 +325,7 @@ void write_plan_outputs(const PlanResult& plan, const std::string& directory) {
   const std::string transforms = transforms_to_json(t).dump(2) + "\n";
   const std::string svg = plan_picture_svg(plan);
   const std::string vply = views_ply(plan), pply = path_ply(plan);
+  const std::string poses = plan.options.object_pose ? plan_poses_yaml(plan) : "";
   write_directory_atomically(directory, [&](const std::string& dir) {
     write_file_atomically(dir + "/plan.json", plan_json);
     write_file_atomically(dir + "/transforms.json", transforms);
@@ -300,6 +333,7 @@ void write_plan_outputs(const PlanResult& plan, const std::string& directory) {
     write_file_atomically(dir + "/path.ply", pply);
     write_file_atomically(dir + "/plan.svg", svg);
     write_octomap_binary(plan.built.voxels, dir + "/prior.bt");
+    if (plan.options.object_pose) write_file_atomically(dir + "/poses.yaml", poses);
   });
 }
 

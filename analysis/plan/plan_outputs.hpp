@@ -7,7 +7,9 @@
 //   path.ply         the path as a polyline of waypoints;
 //   prior.bt         the prior's voxels as an OctoMap for octovis;
 //   plan.svg         a picture: voxels, candidates, numbered views and the path, from above and
-//                    from the side.
+//                    from the side;
+//   poses.yaml       with an object pose only: the views and waypoints in the robot base frame
+//                    (analysis/plan/robot_frame.hpp).
 // PLY and transforms.json are in object units (x object_radius_m for metres).
 #pragma once
 
@@ -22,6 +24,8 @@ nlohmann::ordered_json plan_to_json(const PlanResult& plan);
 std::string plan_picture_svg(const PlanResult& plan);
 std::string views_ply(const PlanResult& plan);
 std::string path_ply(const PlanResult& plan);
+// Needs options.object_pose.
+std::string plan_poses_yaml(const PlanResult& plan);
 
 // Writes every output into `directory` (replacing it atomically).
 void write_plan_outputs(const PlanResult& plan, const std::string& directory);

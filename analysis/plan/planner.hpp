@@ -23,6 +23,7 @@
 
 #include "analysis/beta_search.hpp"
 #include "analysis/path/open_path.hpp"
+#include "analysis/plan/robot_frame.hpp"
 #include "formulations/formulation.hpp"
 #include "instances/views/camera.hpp"
 #include "instances/visibility/instance_builder.hpp"
@@ -44,6 +45,9 @@ struct PlanOptions {
   std::string name;  // overrides the object name derived from `mesh`
   Eigen::Matrix3d mesh_rotation = Eigen::Matrix3d::Identity();
   double object_radius_m = 0.1;
+  // The object frame's pose in the robot base frame (analysis/plan/robot_frame.hpp): adds
+  // base-frame poses to plan.json and writes poses.yaml.
+  std::optional<ObjectPose> object_pose;
   // View space, voxels, visibility.
   std::string views = "144";  // N (Tammes) or a file of unit vectors
   double view_radius = 3;
