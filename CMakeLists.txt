@@ -18,6 +18,12 @@ option(OSVP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(OSVP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(OSVP_BUILD_TESTS "Build the test suite" ON)
 option(OSVP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(OSVP_BUILD_PYTHON "Build the Python module (import osvp; pybind11)" ON)
+
+# The Python module links the static stage libraries into a shared object.
+if(OSVP_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -75,6 +81,9 @@ if(OSVP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(OSVP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(OSVP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,0 +1,17 @@
+from ._core import CheckFailure as CheckFailure
+from ._core import FormulatedModel as FormulatedModel
+from ._core import FormulationOptions as FormulationOptions
+from ._core import Instance as Instance
+from ._core import Solution as Solution
+from ._core import __version__ as __version__
+from ._core import check_selection as check_selection
+from ._core import formulate as formulate
+from ._core import git_commit as git_commit
+from ._core import instance_formats as instance_formats
+from ._core import plan as plan
+from ._core import read_instance as read_instance
+from ._core import read_study_csv as read_study_csv
+from ._core import solve as solve
+from ._core import solvers as solvers
+from ._core import study as study
+from ._core import write_instance as write_instance
