@@ -40,12 +40,19 @@ endforeach()
 add_custom_target(osvp_python ALL DEPENDS ${OSVP_PYTHON_OUTPUTS} osvp_python_core osvp)
 
 if(OSVP_BUILD_TESTS)
-  # pytest exits 5 when it collects no test: --strict-markers plus a minimum count turn a
-  # collection that finds nothing (a renamed folder, a broken import) into a failure.
+  # pytest exits 5 when it collects no test; run_pytest.py makes that a failure with a message.
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_pytest PROPERTIES
-    TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};OSVP_BINARY=$<TARGET_FILE:osvp>;OSVP_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  # The guard itself: a selection that matches no test ends in run_pytest.py's failure message.
+  add_test(NAME python_pytest_no_tests_is_a_failure
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests -k no_test_has_this_name)
+  set(OSVP_PYTHON_TEST_ENVIRONMENT
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};OSVP_BINARY=$<TARGET_FILE:osvp>;OSVP_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(python_pytest PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "${OSVP_PYTHON_TEST_ENVIRONMENT}")
+  set_tests_properties(python_pytest_no_tests_is_a_failure PROPERTIES TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "run_pytest: no tests collected"
+                       ENVIRONMENT "${OSVP_PYTHON_TEST_ENVIRONMENT}")
 endif()

@@ -140,18 +140,18 @@ def test_ctrl_c_raises_keyboard_interrupt_promptly():
 
 
 def test_the_gil_is_released_during_a_solve():
+    # (The Ctrl-C test shows it too: its timer thread is Python code that must run mid-solve.)
     inst = long_instance()
     result = {}
     worker = threading.Thread(
         target=lambda: result.setdefault("s", osvp.solve(inst, solver="local-search", time_limit=0.8)))
     worker.start()
     ticks = 0
-    start = time.monotonic()
-    while time.monotonic() - start < 0.3:  # Python code runs while the solve does
+    while worker.is_alive():  # with the GIL held by the solve, this loop would stall until its end
         time.sleep(0.01)
         ticks += 1
-    assert worker.is_alive() and ticks >= 10
     worker.join()
+    assert ticks >= 10
     assert result["s"].has_solution
 
 
