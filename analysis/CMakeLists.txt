@@ -5,6 +5,7 @@ add_library(osvp_analysis STATIC
   plan/plan_outputs.cpp
   plan/planner.cpp
   capture/appearance.cpp
+  plan/robot_frame.cpp
   capture/capture.cpp
   capture/embree_scene.cpp
   capture/png_image.cpp
