@@ -9,6 +9,7 @@
 #include "analysis/versions.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
+#include "instances/base/output_directory.hpp"
 #include "instances/base/text_reader.hpp"
 
 namespace osvp {
@@ -67,7 +68,7 @@ void check_evaluation_directory(const std::string& directory) {
     throw InputError(directory, 0, "the output must be a directory; a file of that name exists");
   for (const auto& entry : fs::directory_iterator(directory, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name != kEvaluationFile && name != kContactSheetFile)
+    if (name != kEvaluationFile && name != kContactSheetFile && name != kOutputMarkerName)
       throw InputError(
           directory, 0,
           "holds '" + name + "', which osvp evaluate did not write: give an empty or new -o DIR");
