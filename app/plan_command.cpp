@@ -134,6 +134,9 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--total-time-limit", o.total_time_limit_seconds,
                   "for the whole beta search, seconds");
+  cmd->add_option("--move-budget", o.move_budget,
+                  "local-search: moves per solve (default: 10000 per beta probe; --time-limit still "
+                  "applies)");
   cmd->add_flag("--no-presolve", args->no_presolve, "solve the formulated models without presolve");
   cmd->add_option(
          "--planner", args->planner,
@@ -152,6 +155,11 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
   cmd->callback([args, &context] {
     context.run = [args, &context] {
       PlanOptions options = args->options;
+      if (options.move_budget != -1 && options.move_budget < 1)
+        throw InputError("--move-budget must be at least 1");
+      if (options.move_budget != -1 && options.solver != "local-search")
+        throw InputError("--move-budget applies to --solver local-search only, not '" +
+                         options.solver + "'");
       options.mesh = args->mesh;
       options.beta = args->beta;
       options.presolve = !args->no_presolve;

@@ -148,7 +148,9 @@ TEST(Symmetry, OrbitalBranchingProvesTheBruteForceOptimum) {
       EXPECT_EQ(s.status, SolveStatus::kInfeasible) << "seed " << seed;
     }
   }
-  EXPECT_GT(with_symmetry, 60) << "orbital branching should run on most of these";
+  // Most models reach the branching; a few infeasible ones are proved by the independence bound
+  // (solvers/independence_bound.hpp) before any branching.
+  EXPECT_GE(with_symmetry, 55) << "orbital branching should run on most of these";
   EXPECT_GT(infeasible, 0) << "the sample should contain infeasible models too";
 }
 

@@ -365,7 +365,8 @@ INSTANTIATE_TEST_SUITE_P(
         InterruptCase{
             "plan_during_visibility", {"plan", "--grid", "100", "-o", "{D}/plan"}, 800, 1.0},
         InterruptCase{"plan_during_search",
-                      {"plan", "--solver", "local-search", "--time-limit", "5", "-o", "{D}/plan"},
+                      {"plan", "--solver", "local-search", "--time-limit", "5", "--move-budget",
+                       "1000000000", "-o", "{D}/plan"},  // every probe runs to its limit
                       1500},
         InterruptCase{"plan_during_cbc",
                       {"plan", "--solver", "cbc", "--optimal-probes", "--time-limit", "20", "-o",

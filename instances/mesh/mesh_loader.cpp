@@ -90,7 +90,7 @@ class SceneTextures {
       const std::filesystem::path file = directory_ / relative;
       source = file.string();
       try {
-        const std::string text = read_text_file(file.string());
+        const std::string text = read_file_bytes(file.string());
         bytes.assign(text.begin(), text.end());
       } catch (const InputError&) {
         return fail("texture " + name + " cannot be read");
