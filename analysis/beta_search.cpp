@@ -80,9 +80,11 @@ void note_unknowns(const std::vector<std::string>& unknown_betas, bool found,
   if (unknown_betas.empty()) return;
   std::string list;
   for (const auto& b : unknown_betas) list += (list.empty() ? "" : ", ") + b;
-  result.note = "probes without a solution or proof (time limit, or a heuristic's move budget) at beta " + list +
-                (found ? ": the beta found is feasible but may not be the largest"
-                       : ": no feasible beta found, none proved infeasible");
+  result.note =
+      "probes without a solution or proof (time limit, or a heuristic's move budget) at beta " +
+      list +
+      (found ? ": the beta found is feasible but may not be the largest"
+             : ": no feasible beta found, none proved infeasible");
 }
 
 std::string expired_note(const Deadline& clock, bool found) {

@@ -134,9 +134,10 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--total-time-limit", o.total_time_limit_seconds,
                   "for the whole beta search, seconds");
-  cmd->add_option("--move-budget", o.move_budget,
-                  "local-search: moves per solve (default: 10000 per beta probe; --time-limit still "
-                  "applies)");
+  cmd->add_option(
+      "--move-budget", o.move_budget,
+      "local-search: moves per solve (default: 10000 per beta probe; --time-limit still "
+      "applies)");
   cmd->add_flag("--no-presolve", args->no_presolve, "solve the formulated models without presolve");
   cmd->add_option(
          "--planner", args->planner,

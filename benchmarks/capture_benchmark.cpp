@@ -18,10 +18,10 @@
 #include "benchmarks/bench_support.hpp"
 #include "instances/base/error.hpp"
 #include "instances/mesh/builtin_shapes.hpp"
-#include "instances/visibility/instance_builder.hpp"
 #include "instances/mesh/mesh_loader.hpp"
 #include "instances/mesh/normalization.hpp"
 #include "instances/views/view_space.hpp"
+#include "instances/visibility/instance_builder.hpp"
 
 namespace {
 
@@ -95,8 +95,7 @@ int main(int argc, char** argv) {
   bench::add_meshes_option(app, cache, "; missing meshes are skipped");
   bench::parse_command_line(app, argc, argv);
   try {
-    const auto directions =
-        make_view_space("144", 3.0).directions;
+    const auto directions = make_view_space("144", 3.0).directions;
     std::vector<CameraPose> render_views;
     for (std::size_t v = 0; v < directions.size(); v += 18)
       render_views.push_back(look_at(3 * directions[v]));

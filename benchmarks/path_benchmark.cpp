@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "analysis/path/open_path.hpp"
-#include "instances/visibility/instance_builder.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "instances/base/random.hpp"
+#include "instances/visibility/instance_builder.hpp"
 
 namespace {
 

@@ -12,7 +12,8 @@
 // Measured (osvp_bench_radiance_field --convergence --sweep, builtin mug, 24 views of 200x150,
 // 100 test views, seed 1) on the 2-core machine under a load average of ~18 (other jobs), so wall
 // seconds were 4-6x the CPU seconds; CPU seconds (all threads) are what the defaults cost:
-//   defaults (1000 iterations, 32-64-128, 4096 rays): train 43.8 CPU s, render 100 views 13.2 CPU s,
+//   defaults (1000 iterations, 32-64-128, 4096 rays): train 43.8 CPU s, render 100 views 13.2 CPU
+//   s,
 //     PSNR 26.57 dB, SSIM 0.9406 (worst view 23.44 dB); ~29 s of wall time on 2 idle cores
 //     (CPU / 2) plus metrics (5.2 s wall under load): inside the 60 s target, not the 20 s stretch.
 //   2x iterations: 86.7 CPU s, PSNR 27.00 dB (+0.43 dB: NOT converged to within 0.3 dB).

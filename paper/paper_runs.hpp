@@ -45,7 +45,7 @@ struct PaperConfig {
   // the data root (analysis/data_root.hpp; missing files are an error, never replaced), or a
   // count N = osvp's own Tammes set of N views with Tammes patterns for the baselines.
   std::string views = "authors";
-  std::string out_dir;     // paper/out
+  std::string out_dir;  // paper/out
   std::vector<int> alphas{1, 2, 3, 4, 5, 6, 7};
   int random_seeds = 3;
   int prior_alpha = 6;

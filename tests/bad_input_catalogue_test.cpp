@@ -107,7 +107,8 @@ void write_inputs(const TempDir& d) {
              "{\"parameters\": {\"views\": \"gone.txt\", \"view_radius\": 3}}\n");
   std::filesystem::create_directories(d.file("mine"));
   write_text(d.file("mine/notes.txt"), "a user's file\n");
-  write_text(d.file("noframes.json"), "{\"w\": 64, \"h\": 48, \"fl_x\": 60, \"fl_y\": 60, "
+  write_text(d.file("noframes.json"),
+             "{\"w\": 64, \"h\": 48, \"fl_x\": 60, \"fl_y\": 60, "
              "\"cx\": 32, \"cy\": 24, \"frames\": []}\n");
   // An output path whose parent is a regular file.
   write_text(d.file("file"), "not a folder\n");

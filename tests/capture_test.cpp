@@ -387,10 +387,10 @@ TEST(CaptureCommand, RendersEveryFrameIntoACompleteDataset) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("3 x 640x480"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("appearance procedural (seed 1, frequency 4)"), std::string::npos) << r.out;
-  EXPECT_EQ(files_under(dir.file("data")),
-            (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
-                                   "images/view_001.png", "images/view_002.png",
-                                   "transforms.json"}));
+  EXPECT_EQ(
+      files_under(dir.file("data")),
+      (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
+                             "images/view_001.png", "images/view_002.png", "transforms.json"}));
   EXPECT_EQ(testing::read_text(dir.file("data/transforms.json")), kHandWrittenPlan);
   // plan/, plan/transforms.json, data/, its marker, data/images/, 3 images, data/transforms.json:
   // no leftovers.
@@ -413,10 +413,10 @@ TEST(CaptureCommand, RendersEveryFrameIntoACompleteDataset) {
   testing::write_text(dir.file("plan/.osvp-output"), "osvp-output 1\ntransforms.json\n");
   const auto d = run_osvp("capture builtin:sphere '" + dir.file("plan") + "'");
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  EXPECT_EQ(files_under(dir.file("plan")),
-            (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
-                                   "images/view_001.png", "images/view_002.png",
-                                   "transforms.json"}));
+  EXPECT_EQ(
+      files_under(dir.file("plan")),
+      (std::set<std::string>{".osvp-output", "images/", "images/view_000.png",
+                             "images/view_001.png", "images/view_002.png", "transforms.json"}));
   EXPECT_EQ(testing::read_text(plan), kHandWrittenPlan);
   EXPECT_TRUE(read_png(dir.file("plan/images/view_001.png")) ==
               read_png(dir.file("data/images/view_001.png")));

@@ -115,8 +115,8 @@ TEST(Cli, ConvertWritesEveryFormat) {
   TempDir dir;
   for (const char* ext : {"osvp", "txt", "mps", "lp", "mtx"}) {
     const std::string out = dir.file(std::string("x.") + ext);
-    const auto r = run_osvp("convert '" + testing::data_path("benchmarks/orlib/scp41.txt") +
-                            "' '" + out + "'");
+    const auto r = run_osvp("convert '" + testing::data_path("benchmarks/orlib/scp41.txt") + "' '" +
+                            out + "'");
     EXPECT_EQ(r.exit_code, 0) << ext << r.err;
     EXPECT_TRUE(std::filesystem::file_size(out) > 1000) << ext;
   }

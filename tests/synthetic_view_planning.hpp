@@ -1,5 +1,5 @@
 // A synthetic stand-in for view-planning instances, for testing solvers before the visibility
-// stage exists: the same shape as the real ones (protocol: ../shared/reference/dm-osvp-protocol.md)
+// stage exists: the same shape as the real ones (the paper's protocol)
 // without meshes.
 //
 // Columns are views on the upper hemisphere of radius 3 (a Fibonacci spiral, close to the Tammes

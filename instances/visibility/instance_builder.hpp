@@ -54,7 +54,8 @@ TriangleMesh load_mesh_source(const std::string& spec, std::string* sha256 = nul
 // A decimal count N solves the Tammes problem for N views; anything else is read as a file (write
 // ./144 for a file named 144). Throws InputError for a bad count or file.
 // solve_tammes(n): the shipped set (shipped_tammes_set) when there is one for n and the options are
-// the defaults, else from a per-user cache (bit-identical to a fresh solve), else solved and cached.
+// the defaults, else from a per-user cache (bit-identical to a fresh solve), else solved and
+// cached.
 std::vector<Eigen::Vector3d> cached_tammes_directions(int n, const TammesOptions& tammes);
 ViewSpace make_view_space(const std::string& spec, double radius, const TammesOptions& tammes = {});
 std::string visibility_method_name(VisibilityMethod method);
