@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "instances/base/error.hpp"
 
@@ -35,6 +37,27 @@ std::string data_file(const std::string& relative) {
   if (std::filesystem::is_regular_file(path, ec)) return path;
   throw InputError("missing data file " + path + ": " + data_file_origin(relative) +
                    " (set OSVP_DATA to the data root)");
+}
+
+std::string MeshListEntry::cached_file(const std::string& cache) const {
+  return cache + "/" + name + std::filesystem::path(path_in_package).extension().string();
+}
+
+std::vector<MeshListEntry> read_mesh_list(const std::string& table) {
+  std::ifstream in(table);
+  if (!in) throw InputError(table, 0, "cannot open the mesh list");
+  std::vector<MeshListEntry> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    MeshListEntry e;
+    std::getline(ss, e.name, '\t');
+    std::getline(ss, e.package, '\t');
+    std::getline(ss, e.path_in_package, '\t');
+    if (!e.name.empty()) out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace osvp

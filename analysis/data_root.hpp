@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace osvp {
 
@@ -23,5 +24,19 @@ std::string data_file(const std::string& relative);
 
 // Where `relative` comes from and how to get it (the second half of data_file's message).
 std::string data_file_origin(const std::string& relative);
+
+// One row of a public mesh list (benchmarks/meshes.tsv, meshes-hard.tsv: name, Debian package,
+// path in the package, sha256, notes; scripts/fetch-meshes.sh stores the mesh as NAME.EXT).
+struct MeshListEntry {
+  std::string name;
+  std::string package;
+  std::string path_in_package;
+  // The file scripts/fetch-meshes.sh makes of it in `cache`: cache/NAME.EXT.
+  [[nodiscard]] std::string cached_file(const std::string& cache) const;
+};
+
+// The rows of a mesh list (after its header line). Throws InputError naming `table` if it cannot
+// be read.
+std::vector<MeshListEntry> read_mesh_list(const std::string& table);
 
 }  // namespace osvp

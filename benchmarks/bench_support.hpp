@@ -84,21 +84,12 @@ inline std::vector<std::string> mesh_tables() {
 inline std::vector<MeshEntry> mesh_table(const std::string& cache) {
   std::vector<MeshEntry> out;
   for (const std::string& table : mesh_tables()) {
-    std::ifstream in(table);
-    if (!in) {
-      std::fprintf(stderr, "cannot open %s\n", table.c_str());
+    try {
+      for (const MeshListEntry& e : read_mesh_list(table))
+        out.push_back({e.name, e.cached_file(cache)});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
       std::exit(2);
-    }
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::istringstream ss(line);
-      std::string name, package, path;
-      std::getline(ss, name, '\t');
-      std::getline(ss, package, '\t');
-      std::getline(ss, path, '\t');
-      if (name.empty()) continue;
-      out.push_back({name, cache + "/" + name + path.substr(path.rfind('.'))});
     }
   }
   return out;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -28,24 +27,15 @@ struct MeshFile {
 };
 
 std::vector<MeshFile> public_meshes(const PaperConfig& c) {
-  const std::string table = std::string(OSVP_SOURCE_DIR) + "/benchmarks/meshes.tsv";
-  std::ifstream in(table);
-  if (!in) throw InputError(table, 0, "cannot open the public mesh list");
-  std::vector<MeshFile> out;
-  std::string line;
-  std::getline(in, line);
   const std::regex only(c.only.empty() ? "." : c.only);
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string name, package, path;
-    std::getline(ss, name, '\t');
-    std::getline(ss, package, '\t');
-    std::getline(ss, path, '\t');
-    if (name.empty() || !std::regex_search(name, only)) continue;
-    const std::string file = c.mesh_cache + "/" + name + path.substr(path.rfind('.'));
+  std::vector<MeshFile> out;
+  for (const MeshListEntry& e :
+       read_mesh_list(std::string(OSVP_SOURCE_DIR) + "/benchmarks/meshes.tsv")) {
+    if (!std::regex_search(e.name, only)) continue;
+    const std::string file = e.cached_file(c.mesh_cache);
     if (!std::filesystem::exists(file))
       throw InputError(file, 0, "missing: run scripts/fetch-meshes.sh first");
-    out.push_back({name, file});
+    out.push_back({e.name, file});
   }
   return out;
 }

@@ -36,6 +36,18 @@ bool pixel_is_clear(const RgbaImage& image, int x, int y) {
   return p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0;
 }
 
+// A ray origin 1.2 to 3.2 from the centre in a random direction and a random target in the
+// centred unit cube, drawn in a fixed order (within one expression the order would be the
+// compiler's choice).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> random_ray_towards_the_centre(Random& random) {
+  const double distance = 1.2 + 2 * random.uniform();
+  const double x = 2 * random.uniform() - 1, y = 2 * random.uniform() - 1;
+  const Eigen::Vector3d origin =
+      distance * Eigen::Vector3d(x, y, 2 * random.uniform() - 1).normalized();
+  const double tx = random.uniform() - 0.5, ty = random.uniform() - 0.5;
+  return {origin, Eigen::Vector3d(tx, ty, random.uniform() - 0.5)};
+}
+
 TEST(RayCaster, SilhouetteOfTheSphereIsTheProjectedDisc) {
   // A unit sphere on the optical axis at distance D is seen under the half-angle asin(1 / D); its
   // image is the ellipse of semi-axes fx tan, fy tan around the principal point, of area
@@ -115,12 +127,7 @@ TEST(RayCaster, HierarchyFindsWhatBruteForceFinds) {
   Random random(9);
   int hits = 0;
   for (int r = 0; r < 3000; ++r) {
-    const Eigen::Vector3d o = (1.2 + 2 * random.uniform()) *
-                              Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
-                                              2 * random.uniform() - 1)
-                                  .normalized();
-    const Eigen::Vector3d target(random.uniform() - 0.5, random.uniform() - 0.5,
-                                 random.uniform() - 0.5);
+    const auto [o, target] = random_ray_towards_the_centre(random);
     Eigen::Vector3d d = (target - o).normalized();
     if (r % 100 == 0) d = Eigen::Vector3d(0, 0, o.z() > 0 ? -1 : 1);  // zero components
     const auto fast = caster.intersect(o, d);
@@ -512,12 +519,7 @@ TEST(RayCaster, EmbreeFindsWhatTheOwnBvhFinds) {
     int hits = 0, same_triangle = 0;
     constexpr int kRays = 4000;
     for (int r = 0; r < kRays; ++r) {
-      const Eigen::Vector3d o = (1.2 + 2 * random.uniform()) *
-                                Eigen::Vector3d(2 * random.uniform() - 1, 2 * random.uniform() - 1,
-                                                2 * random.uniform() - 1)
-                                    .normalized();
-      const Eigen::Vector3d target(random.uniform() - 0.5, random.uniform() - 0.5,
-                                   random.uniform() - 0.5);
+      const auto [o, target] = random_ray_towards_the_centre(random);
       const Eigen::Vector3d d = (target - o).normalized();
       const auto a = own.intersect(o, d);
       const auto b = embree.intersect(o, d);
