@@ -41,7 +41,8 @@ double valid_lower_bound(const Instance& in, double lagrangian) {
   return std::max(0.0, bound);  // costs are >= 0
 }
 
-LagrangianResult optimize_lagrangian(const Instance& in, const LagrangianOptions& options) {
+LagrangianResult optimize_lagrangian(const Instance& in, const LagrangianOptions& options,
+                                     const std::function<bool()>& should_stop) {
   const auto m = static_cast<std::size_t>(in.num_rows());
   const auto n = static_cast<std::size_t>(in.num_columns());
   ColumnVector<std::uint8_t> fixed(n, 0);
@@ -66,6 +67,7 @@ LagrangianResult optimize_lagrangian(const Instance& in, const LagrangianOptions
   double step = options.initial_step;
   std::int32_t last_gain = 0;
   for (std::int32_t it = 0; it < options.max_iterations && step >= options.min_step; ++it) {
+    if (should_stop && should_stop()) break;
     compute_reduced_costs(in, u, reduced);
     double value = 0;
     for (std::size_t i = 0; i < m; ++i) {

@@ -19,10 +19,12 @@
 // rounded up to the next integer (minus the margin), as any integral optimum is.
 //
 // Cost: one iteration is O(nonzeros + rows + columns); the iteration count is a parameter, so
-// the result does not depend on the clock (deterministic, no random draws).
+// the result does not depend on the clock (deterministic, no random draws) unless should_stop
+// ends it early.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <span>
 
@@ -61,7 +63,10 @@ double lagrangian_value(const Instance& instance, std::span<const double> multip
 double valid_lower_bound(const Instance& instance, double lagrangian);
 
 // Subgradient optimization from options.start, or else from u_i = min over the columns j of row i
-// of cost_j / |rows(j)|.
-LagrangianResult optimize_lagrangian(const Instance& instance, const LagrangianOptions& options);
+// of cost_j / |rows(j)|. `should_stop` is asked before every step; true ends the optimization with
+// the best bound so far (still valid): this is how a caller's time limit and Ctrl-C reach the
+// steps, which do not look at a clock themselves. Empty: never.
+LagrangianResult optimize_lagrangian(const Instance& instance, const LagrangianOptions& options,
+                                     const std::function<bool()>& should_stop = {});
 
 }  // namespace osvp

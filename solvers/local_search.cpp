@@ -292,7 +292,8 @@ class PricedSearch {
     if (greedy.feasible) lagrangian.upper_bound = greedy.cost;
     lagrangian.max_iterations = first_iterations();
     lagrangian.initial_step = kFirstStep;
-    LagrangianResult prices = optimize_lagrangian(in_, lagrangian);
+    const auto should_stop = [this] { return clock_.interrupted() || clock_.expired(); };
+    LagrangianResult prices = optimize_lagrangian(in_, lagrangian, should_stop);
     lower_bound_ = std::max(options_.lower_bound, prices.lower_bound);
     const CoreOptions core_options;
     std::vector<ColumnIndex> columns =
@@ -329,7 +330,7 @@ class PricedSearch {
       lagrangian.start = &prices.multipliers;
       lagrangian.max_iterations = kRepriceIterations;
       lagrangian.initial_step = kRepriceStep;
-      prices = optimize_lagrangian(in_, lagrangian);
+      prices = optimize_lagrangian(in_, lagrangian, should_stop);
       lower_bound_ = std::max(lower_bound_, prices.lower_bound);
       columns = select_core_columns(in_, prices.reduced_costs, total.columns, core_options);
     }

@@ -76,6 +76,23 @@ TEST(Lagrangian, BoundIgnoresConflictsAndStaysValidWithThem) {
   }
 }
 
+// A caller's stop (time limit, Ctrl-C) ends the steps at once, with the bound of the steps taken.
+TEST(Lagrangian, StopsWhenAskedWithTheBoundOfTheStepsTaken) {
+  const Instance in = testing::random_instance(
+      7, {.rows = 40, .columns = 30, .density = 0.2, .max_demand = 1, .conflicts = 0});
+  LagrangianOptions options;
+  options.max_iterations = 1000;
+  options.stall_iterations = 1000;
+  int asked = 0;
+  const LagrangianResult r = optimize_lagrangian(in, options, [&asked] { return ++asked > 3; });
+  EXPECT_EQ(r.iterations, 3);
+  EXPECT_EQ(asked, 4);
+  EXPECT_DOUBLE_EQ(r.value, lagrangian_value(in, r.multipliers.raw()));
+  const LagrangianResult full = optimize_lagrangian(in, options);
+  EXPECT_GT(full.iterations, 3);
+  EXPECT_LE(r.value, full.value + 1e-12);
+}
+
 TEST(ColumnCore, KeepsEnoughColumnsPerRowAndMapsSelectionsBack) {
   const Instance in = testing::random_instance(
       3, {.rows = 20, .columns = 400, .density = 0.08, .max_demand = 3, .conflicts = 30});
