@@ -3,7 +3,8 @@
 //
 // Usage: osvp_paper --meshes DIR [--views authors|N] --out DIR [--only REGEX] [--alphas 1-7]
 //                   [--parts table1,ablation,baselines,prior] [--evaluate radiance-field]
-//                   [--test-views 100] [--width 200] [--height 150] [--iterations 0]
+//                   [--random-seeds 3] [--test-views 100] [--width 200] [--height 150]
+//                   [--iterations 0]   (--help lists them)
 //   --views authors (default): the paper's 144 views and PRV patterns, read from the data root
 //   ($OSVP_DATA/reference/hemisphere/, analysis/data_root.hpp); N: osvp's own Tammes set.
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "analysis/versions.hpp"
@@ -21,72 +23,81 @@
 #include "paper/paper_runs.hpp"
 #include "paper/paper_tables.hpp"
 
+namespace {
+
+// The alphas of a range "LO-HI" (1 <= LO <= HI), or an empty list for anything else.
+std::vector<int> parse_alpha_range(const std::string& text) {
+  int lo = 0, hi = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d-%d%c", &lo, &hi, &rest) != 2 || lo < 1 || hi < lo) return {};
+  std::vector<int> alphas;
+  for (int k = lo; k <= hi; ++k) alphas.push_back(k);
+  return alphas;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace osvp;
   paper::PaperConfig config;
   config.out_dir = "paper/out";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--meshes")
-      config.mesh_cache = v;
-    else if (a == "--views")
-      config.views = v;
-    else if (a == "--out")
-      config.out_dir = v;
-    else if (a == "--only")
-      config.only = v;
-    else if (a == "--parts") {
-      config.parts.clear();
-      std::size_t start = 0;
-      while (start <= v.size()) {
-        const std::size_t comma = std::min(v.find(',', start), v.size());
-        const std::string part = v.substr(start, comma - start);
-        const auto& known = paper::paper_parts();
-        if (std::find(known.begin(), known.end(), part) == known.end()) {
-          std::cerr << "osvp_paper: --parts: '" << part
-                    << "' is not one of table1, ablation, baselines, prior\n";
-          return 2;
-        }
-        config.parts.push_back(part);
-        start = comma + 1;
-      }
-    } else if (a == "--evaluate") {
-      if (v != "radiance-field" && v != "none") {
-        std::cerr << "osvp_paper: --evaluate wants radiance-field or none\n";
-        return 2;
-      }
-      config.image_metrics = v == "radiance-field";
-    } else if (a == "--test-views" || a == "--width" || a == "--height" || a == "--iterations") {
-      int n = 0;
-      char rest = 0;
-      if (std::sscanf(v.c_str(), "%d%c", &n, &rest) != 1 || n < (a == "--iterations" ? 0 : 1)) {
-        std::cerr << "osvp_paper: " << a << " wants a positive integer\n";
-        return 2;
-      }
-      if (a == "--test-views") config.evaluation.test_views.count = n;
-      if (a == "--width") config.evaluation.width = n;
-      if (a == "--height") config.evaluation.height = n;
-      if (a == "--iterations") config.evaluation.field.iterations = n;
-    } else if (a == "--alphas") {
-      int lo = 1, hi = 7;
-      if (std::sscanf(v.c_str(), "%d-%d", &lo, &hi) != 2 || lo < 1 || hi < lo) {
-        std::cerr << "osvp_paper: --alphas wants LO-HI\n";
-        return 2;
-      }
-      config.alphas.clear();
-      for (int k = lo; k <= hi; ++k) config.alphas.push_back(k);
-    } else {
-      std::cerr << "osvp_paper: unknown option " << a << "\n";
+  std::string alphas = "1-7", parts = "table1,ablation,baselines,prior", evaluate = "none";
+  CLI::App app("The paper's tables and figure data from the public meshes (paper/README.md)",
+               "osvp_paper");
+  app.add_option("--meshes", config.mesh_cache,
+                 "the mesh cache of scripts/fetch-meshes.sh (it prints the directory)")
+      ->required();
+  app.add_option("--views", config.views,
+                 "authors: the paper's 144 views and patterns from the data root; N: osvp's own "
+                 "Tammes set of N views")
+      ->capture_default_str();
+  app.add_option("--out", config.out_dir, "output directory")->capture_default_str();
+  app.add_option("--only", config.only, "only meshes whose name matches (std::regex_search)");
+  app.add_option("--alphas", alphas, "the alphas LO-HI")->capture_default_str();
+  app.add_option("--parts", parts, "comma-separated: table1, ablation, baselines, prior")
+      ->capture_default_str();
+  app.add_option("--random-seeds", config.random_seeds, "random baselines per alpha")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--evaluate", evaluate, "image metrics of every plan")
+      ->check(CLI::IsMember({"none", "radiance-field"}))
+      ->capture_default_str();
+  app.add_option("--test-views", config.evaluation.test_views.count, "novel test views")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--width", config.evaluation.width, "evaluation image width")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--height", config.evaluation.height, "evaluation image height")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--iterations", config.evaluation.field.iterations,
+                 "training iterations (0: the field's default)")
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  config.image_metrics = evaluate == "radiance-field";
+  config.alphas = parse_alpha_range(alphas);
+  if (config.alphas.empty()) {
+    std::cerr << "osvp_paper: --alphas wants LO-HI with 1 <= LO <= HI, not '" << alphas << "'\n";
+    return 2;
+  }
+  config.parts.clear();
+  for (std::size_t start = 0; start <= parts.size();) {
+    const std::size_t comma = std::min(parts.find(',', start), parts.size());
+    const std::string part = parts.substr(start, comma - start);
+    const auto& known = paper::paper_parts();
+    if (std::find(known.begin(), known.end(), part) == known.end()) {
+      std::cerr << "osvp_paper: --parts: '" << part
+                << "' is not one of table1, ablation, baselines, prior\n";
       return 2;
     }
+    config.parts.push_back(part);
+    start = comma + 1;
   }
   if (config.views != "authors" &&
       config.views.find_first_not_of("0123456789") != std::string::npos) {
     std::cerr << "osvp_paper: --views wants authors or a number of views\n";
-    return 2;
-  }
-  if (config.mesh_cache.empty()) {
-    std::cerr << "osvp_paper: --meshes DIR is required (scripts/fetch-meshes.sh prints it)\n";
     return 2;
   }
   try {

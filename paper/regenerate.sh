@@ -12,8 +12,17 @@ scripts/setup-debian.sh
 cmake --workflow --preset build
 cache=$(scripts/fetch-meshes.sh | tail -n 1)
 out=paper/out
+# Only folders this script made are removed: they hold its marker file.
+marker=.osvp-paper-output
+for dir in "$out" "$out.new"; do
+  if [ -e "$dir" ] && [ ! -e "$dir/$marker" ]; then
+    echo "paper: $dir exists and was not written by paper/regenerate.sh (no $marker): move it away" >&2
+    exit 1
+  fi
+done
 rm -rf "$out.new"
 mkdir -p "$out.new/figures"
+touch "$out.new/$marker"
 build/release/paper/osvp_paper --meshes "$cache" --out "$out.new" "$@"
 for gp in views_movement ablation baselines prior_quality; do
   gnuplot -e "out='$out.new'" "paper/figures/$gp.gp"
