@@ -1,8 +1,9 @@
 // `osvp evaluate` over the public meshes: plan at alpha 6, then the seconds of each phase of the
 // evaluation (ground-truth renders, training, field renders at the test views, metrics) and the
 // mean PSNR / SSIM; target at most 60 s per plan at the default settings on this 2-core machine.
-// With --convergence every plan is evaluated again with twice the iterations (the same seed),
-// and the change of mean PSNR is printed (at the defaults it should be < 0.3 dB).
+// With --convergence every plan is evaluated again with twice the iterations and with twice the
+// final grid resolution (the same seed), and the changes of mean PSNR are printed (at the
+// defaults they should be < 0.3 dB).
 //
 // Usage: osvp_bench_evaluate [--meshes DIR] [--filter REGEX] [--alphas 6-6] [--test-views 100]
 //                            [--width 200 --height 150] [--iterations 0] [--seed 1]
@@ -62,9 +63,10 @@ int main(int argc, char** argv) {
   std::printf(
       "| mesh | alpha | views | render s | train s | render test s | metrics s | total s | "
       "CPU s | iterations | grid | PSNR dB | SSIM |%s\n",
-      convergence ? " PSNR at 2x iterations | change dB |" : "");
+      convergence ? " PSNR at 2x iterations | change dB | PSNR at 2x final grid | change dB |"
+                  : "");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|%s\n",
-              convergence ? "---:|---:|" : "");
+              convergence ? "---:|---:|---:|---:|" : "");
   std::vector<double> totals, psnrs, ssims, changes;
   for (const auto& mesh : bench::mesh_table(cache)) {
     if (!std::regex_search(mesh.name, pattern)) continue;
@@ -90,9 +92,13 @@ int main(int argc, char** argv) {
       if (convergence) {
         EvaluationSettings doubled = settings;
         doubled.field.iterations = 2 * r.field.iterations;
-        const EvaluationResult d = evaluate_reconstruction(scene, doubled);
-        changes.push_back(d.psnr_mean - r.psnr_mean);
-        std::printf(" %.2f | %+.2f |", d.psnr_mean, d.psnr_mean - r.psnr_mean);
+        EvaluationSettings finer = settings;
+        finer.field.grid_sizes.back() *= 2;
+        for (const EvaluationSettings* s : {&doubled, &finer}) {
+          const EvaluationResult d = evaluate_reconstruction(scene, *s);
+          changes.push_back(d.psnr_mean - r.psnr_mean);
+          std::printf(" %.2f | %+.2f |", d.psnr_mean, d.psnr_mean - r.psnr_mean);
+        }
       }
       std::printf("\n");
       std::fflush(stdout);
@@ -107,9 +113,9 @@ int main(int argc, char** argv) {
       "\n| plans | evaluation median s | max s | mean PSNR dB | mean SSIM "
       "|%s\n|---:|---:|---:|---:|"
       "---:|%s\n| %zu | %.2f | %.2f | %.2f | %.4f |",
-      convergence ? " largest PSNR change at 2x iterations dB |" : "", convergence ? "---:|" : "",
-      totals.size(), bench::median(totals), *std::max_element(totals.begin(), totals.end()),
-      psnr / psnrs.size(), ssim / ssims.size());
+      convergence ? " largest PSNR change at 2x iterations or 2x final grid dB |" : "",
+      convergence ? "---:|" : "", totals.size(), bench::median(totals),
+      *std::max_element(totals.begin(), totals.end()), psnr / psnrs.size(), ssim / ssims.size());
   if (convergence) std::printf(" %.2f |", worst_change);
   std::printf("\n");
 }

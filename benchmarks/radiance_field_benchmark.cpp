@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bench::add_seed_option(app, seed, "training seed");
   app.add_flag("--convergence", convergence,
-               "also train with twice the iterations and a 1.5x final grid");
+               "also train with twice the iterations and a 1.5x and 2x final grid");
   app.add_flag("--sweep", sweep, "also train on 3, 6, 12 views");
   bench::parse_command_line(app, argc, argv);
   try {
@@ -218,10 +218,12 @@ int main(int argc, char** argv) {
             2 * (iterations > 0 ? iterations : RadianceFieldOptions::kDefaultIterations);
         print_row(name, "2x iterations", views, render_train, evaluate(training, test, longer),
                   longer);
-        auto finer = options;
-        finer.grid_sizes.back() = finer.grid_sizes.back() * 3 / 2;
-        print_row(name, "1.5x final grid", views, render_train, evaluate(training, test, finer),
-                  finer);
+        for (const auto& [label, numerator] :
+             {std::pair{"1.5x final grid", 3}, {"2x final grid", 4}}) {
+          auto finer = options;
+          finer.grid_sizes.back() = finer.grid_sizes.back() * numerator / 2;
+          print_row(name, label, views, render_train, evaluate(training, test, finer), finer);
+        }
       }
       if (sweep) {
         for (int k : {3, 6, 12}) {

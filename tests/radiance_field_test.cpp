@@ -123,7 +123,7 @@ TEST(RadianceField, AnalyticGradientMatchesFiniteDifferences) {
   std::vector<std::uint8_t> touched(grid.vertices(), 0);
   std::vector<std::int32_t> touched_list;
   radiance_detail::scatter_gradients(samples, grid.resolution, 0, grid.resolution, gradient,
-                                     touched, touched_list);
+                                     touched, &touched_list);
   int checked = 0;
   double largest = 0;
   for (std::size_t i = 0; i < grid.values.size(); ++i) {

@@ -10,9 +10,10 @@
 // sum at every vertex is taken in one fixed order whatever the number of threads: the bits do not
 // depend on it.
 //
-// Regularizer and optimizer, only at the vertices the batch touched (sparse): total variation
-// weight * sum over the 6 face neighbours n of (v - n) is added to each touched vertex's gradient
-// (the gradient of weight / 2 * sum over grid edges of the squared difference, restricted to the
+// Regularizer and optimizer, only at the vertices the batch touched (sparse): every
+// kTotalVariationInterval-th iteration, total variation kTotalVariationInterval * weight * sum
+// over the 6 face neighbours n of (v - n) is added to each touched vertex's gradient (the
+// gradient of weight / 2 * sum over grid edges of the squared difference, restricted to the
 // touched vertices), per channel with density_tv or colour_tv; then Adam (beta 0.9, 0.99, eps 1e-8,
 // step count per stage) updates those vertices only ("lazy" Adam: moments of untouched vertices
 // do not decay). The learning rates decay exponentially to final_learning_rate_factor times
@@ -37,6 +38,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <string>
@@ -60,6 +62,7 @@ namespace {
 
 constexpr int kChunks = 32;
 constexpr int kSlabs = 16;
+constexpr int kTotalVariationInterval = 4;
 
 // A fixed set of worker threads that run `tasks` indexed tasks; the caller works too.
 class WorkerPool {
@@ -337,10 +340,13 @@ class Trainer {
       const int z_begin = s * r / kSlabs, z_end = (s + 1) * r / kSlabs;
       for (const auto& chunk : chunks_)
         radiance_detail::scatter_gradients(chunk.slabs[static_cast<std::size_t>(s)], r, z_begin,
-                                           z_end, gradient_, touched_, list);
+                                           z_end, gradient_, touched_, nullptr);
+      collect_touched(static_cast<std::size_t>(z_begin) * static_cast<std::size_t>(r * r),
+                      static_cast<std::size_t>(z_end) * static_cast<std::size_t>(r * r), list);
     });
-    pool_.run(kSlabs,
-              [&](int s) { add_total_variation(touched_lists_[static_cast<std::size_t>(s)]); });
+    if (iteration_++ % kTotalVariationInterval == 0)
+      pool_.run(kSlabs,
+                [&](int s) { add_total_variation(touched_lists_[static_cast<std::size_t>(s)]); });
     ++adam_step_;
     pool_.run(kSlabs, [&](int s) { adam(touched_lists_[static_cast<std::size_t>(s)], decay); });
     return loss / (3.0 * static_cast<double>(options_.rays_per_batch));
@@ -415,12 +421,34 @@ class Trainer {
     }
   }
 
+  // The touched vertices in [begin, end), in memory order (the order of the scatter would send
+  // the regularizer and Adam to random places in four grid-sized arrays).
+  void collect_touched(std::size_t begin, std::size_t end, std::vector<std::int32_t>& list) const {
+    list.clear();
+    const std::uint8_t* flags = touched_.data();
+    std::size_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, flags + i, 8);
+      if (word == 0) continue;
+      for (std::size_t k = i; k < i + 8; ++k)
+        if (flags[k] != 0) list.push_back(static_cast<std::int32_t>(k));
+    }
+    for (; i < end; ++i)
+      if (flags[i] != 0) list.push_back(static_cast<std::int32_t>(i));
+  }
+
+  // The regularizer runs every kTotalVariationInterval iterations with that many times its weight
+  // (the same weight per iteration on average; Plenoxels likewise regularizes a subset of the
+  // grid per step): it reads six neighbours per vertex, as much memory traffic as Adam itself.
   void add_total_variation(const std::vector<std::int32_t>& vertices) {
     const Grid& grid = state_.grid;
     const int r = grid.resolution;
-    const float weights[kChannels] = {
-        static_cast<float>(options_.density_tv), static_cast<float>(options_.colour_tv),
-        static_cast<float>(options_.colour_tv), static_cast<float>(options_.colour_tv)};
+    constexpr float kScale = kTotalVariationInterval;
+    const float weights[kChannels] = {static_cast<float>(options_.density_tv) * kScale,
+                                      static_cast<float>(options_.colour_tv) * kScale,
+                                      static_cast<float>(options_.colour_tv) * kScale,
+                                      static_cast<float>(options_.colour_tv) * kScale};
     if (weights[0] == 0 && weights[1] == 0) return;
     const std::int32_t strides[3] = {1, r, r * r};
     for (const std::int32_t v : vertices) {
@@ -478,6 +506,7 @@ class Trainer {
   std::vector<std::uint8_t> touched_;
   std::vector<int> slab_of_z_;  // the scatter task of each vertex layer
   int adam_step_ = 0;
+  std::int64_t iteration_ = 0;  // over all stages
   bool pruning_ = false;
   std::int64_t samples_ = 0;
 };

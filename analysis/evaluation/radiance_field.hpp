@@ -16,10 +16,10 @@
 // grown coarse to fine, and an occupancy grid (updated from the density) lets rays skip empty
 // space.
 //
-// Costs: memory 16 floats per vertex of the final grid (value, gradient, two Adam moments; 134 MB
-// at 128^3); time per iteration O(rays_per_batch x samples per ray), where empty space costs one
-// byte test per skipped 8^3 block or cell. Training details in radiance_field.cpp; defaults and
-// their measured speed and convergence in benchmarks/radiance_field_benchmark.cpp.
+// Costs: memory 16 floats per vertex of the final grid (value, gradient, two Adam moments; 262 MB
+// at the default 160^3); time per iteration O(rays_per_batch x samples per ray), where empty space
+// costs one byte test per skipped 8^3 block or cell. Training details in radiance_field.cpp;
+// defaults and their measured speed and convergence in benchmarks/radiance_field_benchmark.cpp.
 //
 // Determinism: the same views, options and seed give the same bits for any thread count (rays
 // are drawn from the seeded generator; per-ray gradients are accumulated in a fixed order).
@@ -62,13 +62,13 @@ struct PosedImage {
 struct RadianceFieldOptions {
   double bound = 1.05;  // half side of the modelled cube, object units
   Eigen::Vector3f background = Eigen::Vector3f(1, 1, 1);
-  static constexpr int kDefaultIterations = 1000;
+  static constexpr int kDefaultIterations = 2000;
   int iterations = 0;  // 0: kDefaultIterations
   std::uint64_t seed = 1;
   int threads = 0;  // 0 = all cores; results do not depend on it
   // Vertices per side of each stage (coarse to fine, each grid upsampled trilinearly from the
   // previous one) and the share of the iterations after which each later stage starts.
-  std::vector<int> grid_sizes = {32, 64, 128};
+  std::vector<int> grid_sizes = {32, 64, 160};
   std::vector<double> grid_growth_at = {0.25, 0.5};
   int rays_per_batch = 4096;
   double step_ratio = 0.5;  // sample spacing in grid spacings of the current stage

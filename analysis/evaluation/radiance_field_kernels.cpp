@@ -45,10 +45,12 @@ void blend(const Grid& grid, const Cell& cell, float out[kChannels]) {
   }
 }
 
-double softplus(double x) {
+// Single precision: the grid is float, and float exp / log1p are about twice as fast as double
+// ones in the innermost loop; the compositing sums below stay in double.
+float softplus(float x) {
   return x > 20 ? x : std::log1p(std::exp(x));
 }
-double sigmoid(double x) {
+float sigmoid(float x) {
   return 1 / (1 + std::exp(-x));
 }
 
@@ -131,7 +133,7 @@ Eigen::Vector3f render_ray(const Grid& grid, const Occupancy& occupancy,
                            const RaySettings& settings, const Ray& ray) {
   double transmittance = 1, colour[3] = {0, 0, 0};
   march(grid, occupancy, settings, ray, [&](const Cell&, const float* raw) {
-    const double alpha = 1 - std::exp(-softplus(raw[0] + settings.shift) * settings.step);
+    const double alpha = -std::expm1(-softplus(raw[0] + settings.shift) * settings.step);
     const double w = transmittance * alpha;
     for (int c = 0; c < 3; ++c) colour[c] += w * sigmoid(raw[c + 1]);
     transmittance *= 1 - alpha;
@@ -154,10 +156,10 @@ double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
     s.base = cell.base;
     s.z = cell.z;
     std::copy(cell.u, cell.u + 3, s.u);
-    const double x = static_cast<double>(raw[0]) + settings.shift;
-    s.alpha = 1 - std::exp(-softplus(x) * settings.step);
+    const float x = raw[0] + settings.shift;
+    s.alpha = -std::expm1(-softplus(x) * settings.step);
     s.density_slope = sigmoid(x);
-    s.transmittance = transmittance;
+    s.transmittance = static_cast<float>(transmittance);
     for (int c = 0; c < 3; ++c) {
       s.colour[c] = sigmoid(raw[c + 1]);
       colour[c] += transmittance * s.alpha * s.colour[c];
@@ -195,7 +197,7 @@ double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
 
 void scatter_gradients(const std::vector<SampleGradient>& samples, int resolution, int z_begin,
                        int z_end, std::vector<float>& gradient, std::vector<std::uint8_t>& touched,
-                       std::vector<std::int32_t>& touched_list) {
+                       std::vector<std::int32_t>* touched_list) {
   const std::int32_t r = resolution;
   for (const auto& s : samples) {
     for (int dz = 0; dz < 2; ++dz) {
@@ -211,7 +213,7 @@ void scatter_gradients(const std::vector<SampleGradient>& samples, int resolutio
           for (int c = 0; c < kChannels; ++c) g[c] += w * s.gradient[c];
           if (touched[static_cast<std::size_t>(v)] == 0) {
             touched[static_cast<std::size_t>(v)] = 1;
-            touched_list.push_back(v);
+            if (touched_list != nullptr) touched_list->push_back(v);
           }
         }
       }

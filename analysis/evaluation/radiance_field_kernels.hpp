@@ -96,7 +96,8 @@ Eigen::Vector3f render_ray(const Grid& grid, const Occupancy& occupancy,
 struct SampleState {
   std::int32_t base = 0, z = 0;
   float u[3] = {0, 0, 0};
-  double alpha = 0, transmittance = 0, colour[3] = {0, 0, 0}, density_slope = 0;
+  // Single precision halves the scratch traffic; the sums over samples are taken in double.
+  float alpha = 0, transmittance = 0, colour[3] = {0, 0, 0}, density_slope = 0;
 };
 double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
                              const RaySettings& settings, const Ray& ray,
@@ -104,10 +105,10 @@ double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
                              std::vector<SampleState>& scratch, std::vector<SampleGradient>& out);
 
 // Adds the sample gradients to the per-vertex gradient (kChannels per vertex), only at vertices
-// whose z lies in [z_begin, z_end); a vertex whose `touched` flag was 0 is set to 1 and appended
-// to `touched_list`.
+// whose z lies in [z_begin, z_end); a vertex whose `touched` flag was 0 is set to 1 and, unless
+// `touched_list` is null, appended to it.
 void scatter_gradients(const std::vector<SampleGradient>& samples, int resolution, int z_begin,
                        int z_end, std::vector<float>& gradient, std::vector<std::uint8_t>& touched,
-                       std::vector<std::int32_t>& touched_list);
+                       std::vector<std::int32_t>* touched_list);
 
 }  // namespace osvp::radiance_detail
