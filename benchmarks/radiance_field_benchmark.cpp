@@ -9,17 +9,16 @@
 //   colour from every view) and composited on white. Training views: K hemisphere-spiral
 //   directions at radius 3; test views: N spiral directions with another phase (none coincide).
 //
-// Measured (osvp_bench_radiance_field --convergence --sweep, builtin mug, 24 views of 200x150,
-// 100 test views, seed 1) on the 2-core machine under a load average of ~18 (other jobs), so wall
-// seconds were 4-6x the CPU seconds; CPU seconds (all threads) are what the defaults cost:
-//   defaults (1000 iterations, 32-64-128, 4096 rays): train 43.8 CPU s, render 100 views 13.2 CPU
-//   s,
-//     PSNR 26.57 dB, SSIM 0.9406 (worst view 23.44 dB); ~29 s of wall time on 2 idle cores
-//     (CPU / 2) plus metrics (5.2 s wall under load): inside the 60 s target, not the 20 s stretch.
-//   2x iterations: 86.7 CPU s, PSNR 27.00 dB (+0.43 dB: NOT converged to within 0.3 dB).
-//   1.5x final grid (192): 61.2 CPU s, PSNR 26.69 dB (+0.12 dB: the grid is converged).
-//   fewer views (same test views): 3: 15.64 dB / SSIM 0.7776, 6: 21.39 / 0.8772, 12: 25.16 /
-//   0.9233, 24: 26.57 / 0.9406.
+// Measured on the idle 2-core machine (osvp_bench_radiance_field --convergence, builtin mug, 24
+// views of 200x150, 100 held-out views, seed 1):
+//   defaults (2000 iterations, grids 32-64-160, 4096 rays): train 35-44 s wall, 100 test renders
+//     6-7 s, metrics 1.2 s; PSNR 27.17 dB, SSIM 0.9460;
+//   2x iterations 27.23 dB (+0.06), 1.5x final grid (240) 27.36 (+0.19), 2x final grid (320)
+//     27.29 (+0.12): converged to within 0.3 dB;
+//   the previous defaults (1000 iterations, final grid 128) gave 26.57 dB, and 2x iterations
+//     +0.43 dB, 2x grid +0.35 dB over 2000 iterations at 128: not converged.
+//   fewer views (2000 iterations, grid 128, same test views): 3: 15.72 dB, 6: 21.51, 12: 25.78,
+//     24: 27.00.
 #include <cstdio>
 #include <ctime>
 #include <optional>

@@ -36,7 +36,7 @@ add_dependencies(osvp_instances osvp_git_commit)
 target_include_directories(osvp_instances PRIVATE ${CHOLMOD_INCLUDE_DIR} ${OSVP_GENERATED_DIR})
 target_link_libraries(osvp_instances PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY})
 # The visibility stage (mesh -> voxels -> views -> visibility): assimp, OctoMap, NLopt, threads.
-target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt PNG::PNG Threads::Threads)
+target_link_libraries(osvp_instances PUBLIC octomap octomath PRIVATE assimp::assimp NLopt::nlopt PNG::PNG PkgConfig::STB Threads::Threads)
 # Generator of the shipped Tammes view sets (views/tammes_table.inc); not run by the build.
 add_executable(osvp_tammes_table views/tammes_table_main.cpp)
 target_link_libraries(osvp_tammes_table PRIVATE osvp_instances)

@@ -41,7 +41,7 @@ add_executable(osvp_tests
   time_limit_test.cpp
   cbc_limits_test.cpp
 )
-target_link_libraries(osvp_tests PRIVATE osvp_analysis GTest::gtest GTest::gtest_main)
+target_link_libraries(osvp_tests PRIVATE osvp_analysis GTest::gtest GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(osvp_tests PRIVATE
   OSVP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   OSVP_BINARY="$<TARGET_FILE:osvp>")

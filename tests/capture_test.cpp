@@ -1,6 +1,7 @@
 // Simulated capture: the ray caster against analytic geometry and brute force, vertex colours,
 // the transforms.json schema, PNG files and `osvp capture` end to end.
 #include <gtest/gtest.h>
+#include <stb_image_write.h>
 
 #include <cmath>
 #include <filesystem>
@@ -695,9 +696,69 @@ TEST(Texture, LoaderReadsUvsAndAPngTextureBesideTheMesh) {
   testing::write_text(dir.file("jpg.obj"), "mtllib jpg.mtl\n" + obj);
   const TriangleMesh untextured = load_mesh(dir.file("jpg.obj"));
   EXPECT_FALSE(untextured.has_texture());
-  EXPECT_NE(untextured.texture_note.find("photo.jpg is JPEG"), std::string::npos)
+  EXPECT_NE(untextured.texture_note.find("photo.jpg"), std::string::npos)
+      << untextured.texture_note;
+  EXPECT_NE(untextured.texture_note.find("cannot decode"), std::string::npos)
       << untextured.texture_note;
   EXPECT_EQ(resolve_appearance(untextured, AppearanceChoice::kAuto), Appearance::kProcedural);
+}
+
+// The square's texture as an uncompressed 24-bit TGA written byte by byte (header of the TGA
+// specification, BGR texels), top-left origin or bottom-left (rows stored bottom up).
+std::string tga_of(const TextureImage& t, bool top_left) {
+  std::string bytes(18, '\0');
+  bytes[2] = 2;  // uncompressed true-colour
+  bytes[12] = static_cast<char>(t.width & 0xff);
+  bytes[13] = static_cast<char>(t.width >> 8);
+  bytes[14] = static_cast<char>(t.height & 0xff);
+  bytes[15] = static_cast<char>(t.height >> 8);
+  bytes[16] = 24;
+  bytes[17] = top_left ? 0x20 : 0x00;
+  for (int row = 0; row < t.height; ++row) {
+    const int y = top_left ? row : t.height - 1 - row;
+    for (int x = 0; x < t.width; ++x) {
+      const std::size_t i = 3 * (static_cast<std::size_t>(y) * t.width + x);
+      for (const std::size_t c : {2u, 1u, 0u}) bytes.push_back(static_cast<char>(t.rgb[i + c]));
+    }
+  }
+  return bytes;
+}
+
+TEST(Texture, LoaderDecodesTgaAndJpegTextures) {
+  TempDir dir;
+  const TriangleMesh square = textured_square();
+  const std::string obj =
+      "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\n"
+      "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+  const auto load_with = [&](const std::string& image, const std::string& bytes) {
+    testing::write_text(dir.file(image), bytes);
+    testing::write_text(dir.file(image + ".mtl"), "newmtl m\nmap_Kd " + image + "\n");
+    testing::write_text(dir.file(image + ".obj"), "mtllib " + image + ".mtl\n" + obj);
+    return load_mesh(dir.file(image + ".obj"));
+  };
+  // TGA, both row orders: lossless, so the texels are the square's exactly.
+  for (const bool top_left : {true, false}) {
+    const TriangleMesh mesh =
+        load_with(top_left ? "top.tga" : "bottom.tga", tga_of(square.textures[0], top_left));
+    ASSERT_TRUE(mesh.has_texture()) << mesh.texture_note;
+    EXPECT_EQ(mesh.textures[0].width, 16);
+    EXPECT_EQ(mesh.textures[0].rgb, square.textures[0].rgb) << "top-left origin " << top_left;
+  }
+  // JPEG from stb_image_write at quality 100 (no chroma subsampling; the 8x8 colour blocks lie on
+  // the DCT blocks), decoded by stb_image: within a few levels of every texel.
+  std::string jpeg;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  ASSERT_NE(stbi_write_jpg_to_func(append, &jpeg, 16, 16, 3, square.textures[0].rgb.data(), 100),
+            0);
+  const TriangleMesh mesh = load_with("photo.jpg", jpeg);
+  ASSERT_TRUE(mesh.has_texture()) << mesh.texture_note;
+  ASSERT_EQ(mesh.textures[0].rgb.size(), square.textures[0].rgb.size());
+  for (std::size_t i = 0; i < mesh.textures[0].rgb.size(); ++i)
+    EXPECT_NEAR(mesh.textures[0].rgb[i], square.textures[0].rgb[i], 4) << "byte " << i;
+  EXPECT_EQ(resolve_appearance(mesh, AppearanceChoice::kAuto), Appearance::kTexture);
 }
 
 TEST(Texture, WeldingKeepsTheUvsOfASeam) {

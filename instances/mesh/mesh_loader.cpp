@@ -96,16 +96,8 @@ class SceneTextures {
         return fail("texture " + name + " cannot be read");
       }
     }
-    switch (image_format_of(bytes.data(), bytes.size())) {
-      case ImageFormat::kPng:
-        break;
-      case ImageFormat::kJpeg:
-        return fail("texture " + name + " is JPEG (only PNG textures are decoded)");
-      case ImageFormat::kOther:
-        return fail("texture " + name + " is not PNG (only PNG textures are decoded)");
-    }
     try {
-      return decode_png_texture(bytes.data(), bytes.size(), source);
+      return decode_texture(bytes.data(), bytes.size(), source);
     } catch (const InputError& e) {
       return fail(std::string("texture ") + name + ": " + e.what());
     }

@@ -1,8 +1,11 @@
 #include "instances/mesh/texture_image.hpp"
 
 #include <png.h>
+#include <stb_image.h>
 
 #include <cstring>
+#include <limits>
+#include <memory>
 
 #include "instances/base/error.hpp"
 
@@ -42,6 +45,32 @@ TextureImage decode_png_texture(const std::uint8_t* bytes, std::size_t size,
   texture.rgb.resize(3 * (rgba.size() / 4));
   for (std::size_t i = 0, n = rgba.size() / 4; i < n; ++i)
     for (std::size_t c = 0; c < 3; ++c) texture.rgb[3 * i + c] = rgba[4 * i + c];
+  return texture;
+}
+
+TextureImage decode_texture(const std::uint8_t* bytes, std::size_t size,
+                            const std::string& source) {
+  if (image_format_of(bytes, size) == ImageFormat::kPng)
+    return decode_png_texture(bytes, size, source);
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw InputError(source, 0, "the texture file is too large");
+  int width = 0, height = 0, channels = 0;
+  const std::unique_ptr<stbi_uc, void (*)(void*)> texels(
+      stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3),
+      stbi_image_free);
+  if (!texels)
+    throw InputError(
+        source, 0,
+        std::string("cannot decode the texture (stb_image: ") + stbi_failure_reason() + ")");
+  if (width < 1 || height < 1 ||
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > (1u << 28))
+    throw InputError(source, 0, "the texture is empty or too large");
+  TextureImage texture;
+  texture.width = width;
+  texture.height = height;
+  texture.source = source;
+  texture.rgb.assign(texels.get(), texels.get() + 3 * static_cast<std::size_t>(width) *
+                                                      static_cast<std::size_t>(height));
   return texture;
 }
 
