@@ -70,7 +70,7 @@ void add_capture_command(CLI::App& app, CommandContext& context) {
                   "headlight: a light at the camera")
       ->capture_default_str();
   cmd->add_option("--appearance", args->appearance,
-                  "auto: the mesh's vertex colours, else its (PNG) textures, else a procedural "
+                  "auto: the mesh's vertex colours, else its textures, else a procedural "
                   "solid texture; or one of vertex-colors, texture, procedural, uniform (grey)")
       ->capture_default_str();
   add_seed_option(*cmd, args->capture.render.procedural.seed,

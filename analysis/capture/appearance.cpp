@@ -103,33 +103,43 @@ ProceduralTexture::ProceduralTexture(const ProceduralTextureOptions& options) : 
     offsets_.emplace_back(256 * random.uniform(), 256 * random.uniform(), 256 * random.uniform());
 }
 
-Eigen::Vector3d ProceduralTexture::noise(const Eigen::Vector3d& x) const {
-  const std::int64_t ix = floor_int(x.x()), iy = floor_int(x.y()), iz = floor_int(x.z());
-  const double wx = fade(x.x() - static_cast<double>(ix));
-  const double wy = fade(x.y() - static_cast<double>(iy));
-  const double wz = fade(x.z() - static_cast<double>(iz));
+// The arithmetic below is that of the formula in the header, operation for operation in a fixed
+// order (blend along x, then y, then z), in scalars: the lattice reads and blends of the four
+// octaves are the renderer's largest cost after the ray casts themselves.
+void ProceduralTexture::noise(double x, double y, double z, double out[3]) const {
+  const std::int64_t ix = floor_int(x), iy = floor_int(y), iz = floor_int(z);
+  const double wx = fade(x - static_cast<double>(ix));
+  const double wy = fade(y - static_cast<double>(iy));
+  const double wz = fade(z - static_cast<double>(iz));
   // Lattice values of the 8 corners, hashed axis by axis, then blended along x, y and z.
-  const std::uint8_t hx[2] = {permutation_[wrap(ix)], permutation_[wrap(ix + 1)]};
-  std::array<Eigen::Vector3d, 4> along_x;  // index 2 dz + dy
-  for (int dy = 0; dy < 2; ++dy)
+  const std::uint8_t hx0 = permutation_[wrap(ix)], hx1 = permutation_[wrap(ix + 1)];
+  double along_x[4][3];  // index 2 dz + dy
+  for (int dy = 0; dy < 2; ++dy) {
+    const std::uint8_t h0 = permutation_[wrap(hx0 + iy + dy)];
+    const std::uint8_t h1 = permutation_[wrap(hx1 + iy + dy)];
     for (int dz = 0; dz < 2; ++dz) {
-      const auto corner = [&](int dx) -> const Eigen::Vector3d& {
-        const std::uint8_t h = permutation_[wrap(hx[dx] + iy + dy)];
-        return values_[permutation_[wrap(h + iz + dz)]];
-      };
-      const Eigen::Vector3d& a = corner(0);
-      along_x[static_cast<std::size_t>(2 * dz + dy)] = a + wx * (corner(1) - a);
+      const Eigen::Vector3d& a = values_[permutation_[wrap(h0 + iz + dz)]];
+      const Eigen::Vector3d& b = values_[permutation_[wrap(h1 + iz + dz)]];
+      double* blended = along_x[2 * dz + dy];
+      for (int c = 0; c < 3; ++c) blended[c] = a[c] + wx * (b[c] - a[c]);
     }
-  const Eigen::Vector3d y0 = along_x[0] + wy * (along_x[1] - along_x[0]);
-  const Eigen::Vector3d y1 = along_x[2] + wy * (along_x[3] - along_x[2]);
-  return y0 + wz * (y1 - y0);
+  }
+  for (int c = 0; c < 3; ++c) {
+    const double y0 = along_x[0][c] + wy * (along_x[1][c] - along_x[0][c]);
+    const double y1 = along_x[2][c] + wy * (along_x[3][c] - along_x[2][c]);
+    out[c] = y0 + wz * (y1 - y0);
+  }
 }
 
 Eigen::Vector3f ProceduralTexture::colour(const Eigen::Vector3d& point) const {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double sum[3] = {0, 0, 0};
   double amplitude = 1, total = 0, scale = options_.frequency;
   for (int k = 0; k < options_.octaves; ++k) {
-    sum += amplitude * noise(scale * point + offsets_[static_cast<std::size_t>(k)]);
+    const Eigen::Vector3d& offset = offsets_[static_cast<std::size_t>(k)];
+    double n[3];
+    noise(scale * point.x() + offset.x(), scale * point.y() + offset.y(),
+          scale * point.z() + offset.z(), n);
+    for (int c = 0; c < 3; ++c) sum[c] += amplitude * n[c];
     total += amplitude;
     amplitude *= 0.5;
     scale *= 2;

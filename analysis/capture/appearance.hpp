@@ -61,7 +61,7 @@ class ProceduralTexture {
   [[nodiscard]] Eigen::Vector3f colour(const Eigen::Vector3d& point) const;
 
  private:
-  [[nodiscard]] Eigen::Vector3d noise(const Eigen::Vector3d& x) const;  // one octave, [0, 1)
+  void noise(double x, double y, double z, double out[3]) const;  // one octave, [0, 1)
   ProceduralTextureOptions options_;
   std::array<std::uint8_t, 256> permutation_{};
   std::array<Eigen::Vector3d, 256> values_;
