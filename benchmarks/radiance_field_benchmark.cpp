@@ -11,12 +11,12 @@
 //
 // Measured on the idle 2-core machine (osvp_bench_radiance_field --convergence, builtin mug, 24
 // views of 200x150, 100 held-out views, seed 1):
-//   defaults (2000 iterations, grids 32-64-160, 4096 rays): train 35-44 s wall, 100 test renders
-//     6-7 s, metrics 1.2 s; PSNR 27.17 dB, SSIM 0.9460;
+//   defaults (2000 iterations, grids 32-64-160, 4096 rays): train 33.4 s wall (63 CPU s), 100 test
+//     renders 7.6 s, metrics 1.2 s, total 42.3 s; PSNR 27.17 dB, SSIM 0.9460;
 //   2x iterations 27.23 dB (+0.06), 1.5x final grid (240) 27.36 (+0.19), 2x final grid (320)
 //     27.29 (+0.12): converged to within 0.3 dB;
-//   the previous defaults (1000 iterations, final grid 128) gave 26.57 dB, and 2x iterations
-//     +0.43 dB, 2x grid +0.35 dB over 2000 iterations at 128: not converged.
+//   the previous defaults (1000 iterations, final grid 128) gave 26.57 dB and +0.43 dB at 2x
+//     iterations; at 2000 iterations the grid 128 -> 256 gave +0.35 dB: not converged.
 //   fewer views (2000 iterations, grid 128, same test views): 3: 15.72 dB, 6: 21.51, 12: 25.78,
 //     24: 27.00.
 #include <cstdio>
