@@ -9,8 +9,8 @@
 // texture coordinates (channel 0) and a material whose diffuse (glTF 2: base colour) texture is
 // an image texture_image.hpp decodes, embedded in the file or a file named relative to the mesh's
 // directory: the corner uvs and decoded images of triangle_mesh.hpp. A texture that cannot be
-// used (undecodable, a missing file, a part without one) never fails the load, which planning needs only the geometry of;
-// the mesh is then untextured and texture_note says why.
+// used (undecodable, a missing file, a part without one) never fails the load, which planning needs
+// only the geometry of; the mesh is then untextured and texture_note says why.
 #pragma once
 
 #include <string>
