@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,8 @@
 
 namespace {
 
+using osvp::paper::PaperConfig;
+
 // The alphas of a range "LO-HI" (1 <= LO <= HI), or an empty list for anything else.
 std::vector<int> parse_alpha_range(const std::string& text) {
   int lo = 0, hi = 0;
@@ -35,13 +38,10 @@ std::vector<int> parse_alpha_range(const std::string& text) {
   return alphas;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace osvp;
-  paper::PaperConfig config;
-  config.out_dir = "paper/out";
-  std::string alphas = "1-7", parts = "table1,ablation,baselines,prior", evaluate = "none";
+// The options of the command line into `config`; an exit code when the program must stop (help
+// printed, or a bad option reported by CLI11), else nothing.
+std::optional<int> parse_command_line(int argc, char** argv, PaperConfig& config) {
+  std::string alphas = "1-7", evaluate = "none";
   CLI::App app("The paper's tables and figure data from the public meshes (paper/README.md)",
                "osvp_paper");
   app.add_option("--meshes", config.mesh_cache,
@@ -50,11 +50,25 @@ int main(int argc, char** argv) {
   app.add_option("--views", config.views,
                  "authors: the paper's 144 views and patterns from the data root; N: osvp's own "
                  "Tammes set of N views")
+      ->check([](const std::string& v) {
+        return v == "authors" || (!v.empty() && v.find_first_not_of("0123456789") == v.npos)
+                   ? std::string()
+                   : std::string("--views wants authors or a number of views");
+      })
       ->capture_default_str();
   app.add_option("--out", config.out_dir, "output directory")->capture_default_str();
   app.add_option("--only", config.only, "only meshes whose name matches (std::regex_search)");
-  app.add_option("--alphas", alphas, "the alphas LO-HI")->capture_default_str();
-  app.add_option("--parts", parts, "comma-separated: table1, ablation, baselines, prior")
+  app.add_option("--alphas", alphas, "the alphas LO-HI")
+      ->check([](const std::string& v) {
+        return parse_alpha_range(v).empty() ? std::string("--alphas wants LO-HI, 1 <= LO <= HI")
+                                            : std::string();
+      })
+      ->capture_default_str();
+  app.add_option("--parts", config.parts,
+                 "comma-separated, each one of table1, ablation, "
+                 "baselines, prior")
+      ->delimiter(',')
+      ->check(CLI::IsMember(osvp::paper::paper_parts()))
       ->capture_default_str();
   app.add_option("--random-seeds", config.random_seeds, "random baselines per alpha")
       ->check(CLI::Range(1, 1000))
@@ -75,31 +89,45 @@ int main(int argc, char** argv) {
                  "training iterations (0: the field's default)")
       ->check(CLI::Range(0, 100000000))
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
   config.image_metrics = evaluate == "radiance-field";
   config.alphas = parse_alpha_range(alphas);
-  if (config.alphas.empty()) {
-    std::cerr << "osvp_paper: --alphas wants LO-HI with 1 <= LO <= HI, not '" << alphas << "'\n";
-    return 2;
-  }
-  config.parts.clear();
-  for (std::size_t start = 0; start <= parts.size();) {
-    const std::size_t comma = std::min(parts.find(',', start), parts.size());
-    const std::string part = parts.substr(start, comma - start);
-    const auto& known = paper::paper_parts();
-    if (std::find(known.begin(), known.end(), part) == known.end()) {
-      std::cerr << "osvp_paper: --parts: '" << part
-                << "' is not one of table1, ablation, baselines, prior\n";
-      return 2;
-    }
-    config.parts.push_back(part);
-    start = comma + 1;
-  }
-  if (config.views != "authors" &&
-      config.views.find_first_not_of("0123456789") != std::string::npos) {
-    std::cerr << "osvp_paper: --views wants authors or a number of views\n";
-    return 2;
-  }
+  return std::nullopt;
+}
+
+// The last lines of tables/all.md: what ran, how long, with which settings and versions.
+std::string run_summary(const std::vector<osvp::paper::Run>& runs, const PaperConfig& config,
+                        double seconds) {
+  double evaluate_seconds = 0;
+  for (const auto& r : runs) evaluate_seconds += r.evaluate_seconds;
+  std::string all = "Experiments: " + std::to_string(runs.size()) + " plans in " +
+                    std::to_string(static_cast<int>(seconds)) + " s";
+  if (config.image_metrics)
+    all += " (image metrics " + std::to_string(static_cast<int>(evaluate_seconds)) +
+           " s of it: " + std::to_string(config.evaluation.test_views.count) + " test views, " +
+           std::to_string(config.evaluation.width) + "x" +
+           std::to_string(config.evaluation.height) + ", iterations " +
+           (config.evaluation.field.iterations == 0
+                ? std::string("default")
+                : std::to_string(config.evaluation.field.iterations)) +
+           ")";
+  all += ". Parts: ";
+  for (const auto& p : config.parts) all += p + (&p == &config.parts.back() ? "" : ",");
+  all += ". Versions: " + osvp::versions_json().dump() + "\n";
+  return all;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace osvp;
+  paper::PaperConfig config;
+  config.out_dir = "paper/out";
+  if (const std::optional<int> code = parse_command_line(argc, argv, config)) return *code;
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<paper::Run> runs = paper::run_experiments(config);
@@ -118,22 +146,7 @@ int main(int argc, char** argv) {
     }
     for (const auto& [name, content] : paper::figure_data(runs, config))
       write_file_atomically(config.out_dir + "/data/" + name, content);
-    double evaluate_seconds = 0;
-    for (const auto& r : runs) evaluate_seconds += r.evaluate_seconds;
-    all += "Experiments: " + std::to_string(runs.size()) + " plans in " +
-           std::to_string(static_cast<int>(seconds)) + " s";
-    if (config.image_metrics)
-      all += " (image metrics " + std::to_string(static_cast<int>(evaluate_seconds)) +
-             " s of it: " + std::to_string(config.evaluation.test_views.count) + " test views, " +
-             std::to_string(config.evaluation.width) + "x" +
-             std::to_string(config.evaluation.height) + ", iterations " +
-             (config.evaluation.field.iterations == 0
-                  ? std::string("default")
-                  : std::to_string(config.evaluation.field.iterations)) +
-             ")";
-    all += ". Parts: ";
-    for (const auto& p : config.parts) all += p + (&p == &config.parts.back() ? "" : ",");
-    all += ". Versions: " + versions_json().dump() + "\n";
+    all += run_summary(runs, config, seconds);
     write_file_atomically(config.out_dir + "/tables/all.md", all);
     std::cout << all;
   } catch (const InputError& e) {

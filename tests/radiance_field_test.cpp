@@ -121,9 +121,8 @@ TEST(RadianceField, AnalyticGradientMatchesFiniteDifferences) {
   ASSERT_GT(samples.size(), 50u);
   std::vector<float> gradient(grid.values.size(), 0);
   std::vector<std::uint8_t> touched(grid.vertices(), 0);
-  std::vector<std::int32_t> touched_list;
   radiance_detail::scatter_gradients(samples, grid.resolution, 0, grid.resolution, gradient,
-                                     touched, &touched_list);
+                                     touched);
   int checked = 0;
   double largest = 0;
   for (std::size_t i = 0; i < grid.values.size(); ++i) {

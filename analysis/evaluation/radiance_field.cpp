@@ -322,8 +322,9 @@ class Trainer {
         pool_);
   }
 
-  // One Adam step on a batch; returns the batch MSE.
-  double iterate(double decay) {
+  // One Adam step on a batch (`iteration` counts over all stages and times the regularizer);
+  // returns the batch MSE.
+  double iterate(int iteration, double decay) {
     draw_batch();
     pool_.run(kChunks, [&](int c) { trace_chunk(c); });
     double loss = 0;
@@ -340,11 +341,11 @@ class Trainer {
       const int z_begin = s * r / kSlabs, z_end = (s + 1) * r / kSlabs;
       for (const auto& chunk : chunks_)
         radiance_detail::scatter_gradients(chunk.slabs[static_cast<std::size_t>(s)], r, z_begin,
-                                           z_end, gradient_, touched_, nullptr);
+                                           z_end, gradient_, touched_);
       collect_touched(static_cast<std::size_t>(z_begin) * static_cast<std::size_t>(r * r),
                       static_cast<std::size_t>(z_end) * static_cast<std::size_t>(r * r), list);
     });
-    if (iteration_++ % kTotalVariationInterval == 0)
+    if (iteration % kTotalVariationInterval == 0)
       pool_.run(kSlabs,
                 [&](int s) { add_total_variation(touched_lists_[static_cast<std::size_t>(s)]); });
     ++adam_step_;
@@ -506,7 +507,6 @@ class Trainer {
   std::vector<std::uint8_t> touched_;
   std::vector<int> slab_of_z_;  // the scatter task of each vertex layer
   int adam_step_ = 0;
-  std::int64_t iteration_ = 0;  // over all stages
   bool pruning_ = false;
   std::int64_t samples_ = 0;
 };
@@ -549,7 +549,7 @@ RadianceField RadianceField::train(const std::vector<PosedImage>& views,
       trainer.update_occupancy();
     const double decay =
         std::pow(o.final_learning_rate_factor, static_cast<double>(it) / std::max(1, n - 1));
-    const double loss = trainer.iterate(decay);
+    const double loss = trainer.iterate(it, decay);
     if (it >= n - recent) recent_loss += loss;
     if (progress && ((it + 1) % 50 == 0 || it + 1 == n)) progress(it + 1, loss);
   }

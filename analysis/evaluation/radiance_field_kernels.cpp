@@ -45,8 +45,8 @@ void blend(const Grid& grid, const Cell& cell, float out[kChannels]) {
   }
 }
 
-// Single precision: the grid is float, and float exp / log1p are about twice as fast as double
-// ones in the innermost loop; the compositing sums below stay in double.
+// Single precision, as the grid values they take; the compositing sums below stay in double, and
+// alpha = -expm1(-sigma step) keeps its relative precision for the tiny alphas of empty space.
 float softplus(float x) {
   return x > 20 ? x : std::log1p(std::exp(x));
 }
@@ -196,8 +196,8 @@ double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
 }
 
 void scatter_gradients(const std::vector<SampleGradient>& samples, int resolution, int z_begin,
-                       int z_end, std::vector<float>& gradient, std::vector<std::uint8_t>& touched,
-                       std::vector<std::int32_t>* touched_list) {
+                       int z_end, std::vector<float>& gradient,
+                       std::vector<std::uint8_t>& touched) {
   const std::int32_t r = resolution;
   for (const auto& s : samples) {
     for (int dz = 0; dz < 2; ++dz) {
@@ -211,10 +211,7 @@ void scatter_gradients(const std::vector<SampleGradient>& samples, int resolutio
           const std::int32_t v = s.base + (dz * r + dy) * r + dx;
           float* g = gradient.data() + static_cast<std::size_t>(v) * kChannels;
           for (int c = 0; c < kChannels; ++c) g[c] += w * s.gradient[c];
-          if (touched[static_cast<std::size_t>(v)] == 0) {
-            touched[static_cast<std::size_t>(v)] = 1;
-            if (touched_list != nullptr) touched_list->push_back(v);
-          }
+          touched[static_cast<std::size_t>(v)] = 1;
         }
       }
     }

@@ -105,10 +105,8 @@ double ray_loss_and_gradient(const Grid& grid, const Occupancy& occupancy,
                              std::vector<SampleState>& scratch, std::vector<SampleGradient>& out);
 
 // Adds the sample gradients to the per-vertex gradient (kChannels per vertex), only at vertices
-// whose z lies in [z_begin, z_end); a vertex whose `touched` flag was 0 is set to 1 and, unless
-// `touched_list` is null, appended to it.
+// whose z lies in [z_begin, z_end), and sets the `touched` flag of every vertex it adds to.
 void scatter_gradients(const std::vector<SampleGradient>& samples, int resolution, int z_begin,
-                       int z_end, std::vector<float>& gradient, std::vector<std::uint8_t>& touched,
-                       std::vector<std::int32_t>* touched_list);
+                       int z_end, std::vector<float>& gradient, std::vector<std::uint8_t>& touched);
 
 }  // namespace osvp::radiance_detail

@@ -11,13 +11,17 @@
 
 namespace osvp {
 
-ImageFormat image_format_of(const std::uint8_t* bytes, std::size_t size) {
+namespace {
+
+// A texture larger than 2^28 texels (1 GiB of RGB bytes) is not a plausible mesh texture.
+constexpr std::uint64_t kMaxTexels = std::uint64_t{1} << 28;
+
+bool is_png(const std::uint8_t* bytes, std::size_t size) {
   static constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (size >= 8 && std::memcmp(bytes, kPngSignature, 8) == 0) return ImageFormat::kPng;
-  if (size >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff)
-    return ImageFormat::kJpeg;
-  return ImageFormat::kOther;
+  return size >= 8 && std::memcmp(bytes, kPngSignature, 8) == 0;
 }
+
+}  // namespace
 
 TextureImage decode_png_texture(const std::uint8_t* bytes, std::size_t size,
                                 const std::string& source) {
@@ -26,8 +30,7 @@ TextureImage decode_png_texture(const std::uint8_t* bytes, std::size_t size,
   description.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&description, bytes, size))
     throw InputError(source, 0, std::string("cannot read PNG texture: ") + description.message);
-  // A texture larger than 2^28 texels (1 GiB of RGB bytes) is not a plausible mesh texture.
-  if (static_cast<std::uint64_t>(description.width) * description.height > (1u << 28)) {
+  if (static_cast<std::uint64_t>(description.width) * description.height > kMaxTexels) {
     png_image_free(&description);
     throw InputError(source, 0, "the PNG texture is too large");
   }
@@ -50,8 +53,7 @@ TextureImage decode_png_texture(const std::uint8_t* bytes, std::size_t size,
 
 TextureImage decode_texture(const std::uint8_t* bytes, std::size_t size,
                             const std::string& source) {
-  if (image_format_of(bytes, size) == ImageFormat::kPng)
-    return decode_png_texture(bytes, size, source);
+  if (is_png(bytes, size)) return decode_png_texture(bytes, size, source);
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw InputError(source, 0, "the texture file is too large");
   int width = 0, height = 0, channels = 0;
@@ -63,7 +65,7 @@ TextureImage decode_texture(const std::uint8_t* bytes, std::size_t size,
         source, 0,
         std::string("cannot decode the texture (stb_image: ") + stbi_failure_reason() + ")");
   if (width < 1 || height < 1 ||
-      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > (1u << 28))
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxTexels)
     throw InputError(source, 0, "the texture is empty or too large");
   TextureImage texture;
   texture.width = width;

@@ -14,9 +14,6 @@
 
 namespace osvp {
 
-enum class ImageFormat { kPng, kJpeg, kOther };
-ImageFormat image_format_of(const std::uint8_t* bytes, std::size_t size);
-
 // Throws InputError naming `source` if the bytes are not a PNG libpng can decode.
 TextureImage decode_png_texture(const std::uint8_t* bytes, std::size_t size,
                                 const std::string& source);
