@@ -1,7 +1,12 @@
 #include "analysis/beta_search.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <functional>
+#include <future>
+#include <memory>
+#include <thread>
 
 #include "analysis/checked_solve.hpp"
 #include "formulations/distance_constraints.hpp"
@@ -70,6 +75,42 @@ ProbeOutcome run_probe(const Instance& raw, FormulationOptions options, double b
   return out;
 }
 
+// The final optimum at candidate `index`, solved on a second thread from `start` while the back
+// end decides the candidate above (BetaSearchOptions::speculative_final). The thread sees only
+// its own cancel flag; take() passes the user's interrupt on while it waits, and the destructor
+// cancels and waits, so no thread outlives the search.
+class SpeculativeFinal {
+ public:
+  using Solve = std::function<ProbeOutcome(const std::atomic<bool>* cancel)>;
+  SpeculativeFinal(std::int64_t index, std::vector<ColumnIndex> start, const Solve& solve)
+      : index_(index), start_(std::move(start)) {
+    outcome_ = std::async(std::launch::async, solve, &cancel_);
+  }
+  SpeculativeFinal(const SpeculativeFinal&) = delete;
+  SpeculativeFinal& operator=(const SpeculativeFinal&) = delete;
+  ~SpeculativeFinal() {
+    cancel_ = true;
+    if (outcome_.valid()) outcome_.wait();
+  }
+
+  // True when this is the final solve the search asks for: the same candidate and start.
+  [[nodiscard]] bool matches(std::int64_t index, const std::vector<ColumnIndex>& start) const {
+    return index == index_ && start == start_;
+  }
+  // Waits for the outcome (rethrows what the solve threw).
+  ProbeOutcome take(const std::atomic<bool>* interrupt) {
+    while (outcome_.wait_for(std::chrono::milliseconds(2)) != std::future_status::ready)
+      if (interrupt != nullptr && interrupt->load()) cancel_ = true;
+    return outcome_.get();
+  }
+
+ private:
+  std::int64_t index_;
+  std::vector<ColumnIndex> start_;
+  std::atomic<bool> cancel_{false};
+  std::future<ProbeOutcome> outcome_;
+};
+
 }  // namespace
 
 namespace {
@@ -131,12 +172,51 @@ void search_bisect(const Instance& raw, const FormulationOptions& base, Backend&
   note_unknowns(unknown_betas, best.has_value(), result);
 }
 
+bool can_speculate(const Backend& backend, const BetaSearchOptions& options) {
+  return options.speculative_final && backend.concurrent_solves() &&
+         std::thread::hardware_concurrency() >= 2;
+}
+
+// The candidate of the final solve, and whether it is needed: a carried selection known optimal
+// at its own candidate needs none.
+std::int64_t final_index(const ProbeOutcome& best, std::int64_t hi) {
+  return std::min<std::int64_t>(best.probe.reach, hi - 1);
+}
+bool final_needed(const ProbeOutcome& best, const std::vector<double>& candidates,
+                  std::int64_t index) {
+  return best.solution.status != SolveStatus::kOptimal ||
+         candidates[static_cast<std::size_t>(index)] != best.probe.beta;
+}
+
+// Starts the final solve at candidates[lo] (lo: the largest candidate known feasible) on a second
+// thread, when it is needed; the back end is about to decide lo + 1.
+std::unique_ptr<SpeculativeFinal> speculate_final(const Instance& raw,
+                                                  const FormulationOptions& base, Backend& backend,
+                                                  const SolverOptions& effort,
+                                                  const BetaSearchOptions& options,
+                                                  const std::vector<double>& candidates,
+                                                  const Deadline& clock, const ProbeOutcome& best,
+                                                  std::int64_t lo) {
+  if (!final_needed(best, candidates, lo)) return nullptr;
+  const double beta = candidates[static_cast<std::size_t>(lo)];
+  SolverOptions final_options = effort;
+  final_options.initial_solution = best.solution.columns;
+  auto solve = [&raw, &base, &backend, final_options, &options, beta,
+                &clock](const std::atomic<bool>* cancel) {
+    SolverOptions o = final_options;
+    o.interrupt = cancel;
+    return run_probe(raw, base, beta, backend, o, options, clock);
+  };
+  return std::make_unique<SpeculativeFinal>(lo, best.solution.columns, solve);
+}
+
 // The carry order (header): heuristic bisection, reach jumps, the back end just above the
 // largest known feasible candidate.
 void search_carry(const Instance& raw, const FormulationOptions& base, Backend& backend,
                   const SolverOptions& solver_options, const BetaSearchOptions& options,
                   const std::vector<double>& candidates, const Deadline& clock,
-                  BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi) {
+                  BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi,
+                  std::unique_ptr<SpeculativeFinal>& speculation) {
   LocalSearchBackend heuristic;
   const bool exact = backend.is_exact();
   // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
@@ -168,6 +248,9 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     SolverOptions probe_options = solver_options;
     probe_options.stop_at_first_solution = true;
     if (best) probe_options.initial_solution = best->solution.columns;
+    if (!heuristic_step && lo >= 0 && best && can_speculate(backend, options))
+      speculation = speculate_final(raw, base, backend, solver_options, options, candidates, clock,
+                                    *best, lo);
     Backend& by = heuristic_step && exact ? static_cast<Backend&>(heuristic) : backend;
     if (heuristic_step && exact) probe_options.move_budget = options.heuristic_moves;
     ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
@@ -175,7 +258,10 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     const SolveStatus status = outcome.solution.status;
     if (has_solution(status)) {
       take(std::move(outcome), t);
-      if (!heuristic_step) soft_hi = hi;  // the heuristic missed here: let it try above again
+      if (!heuristic_step) {
+        soft_hi = hi;         // the heuristic missed here: let it try above again
+        speculation.reset();  // and the final solve moves up with lo
+      }
       continue;
     }
     result.probes.push_back(outcome.probe);
@@ -242,11 +328,13 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
   const std::vector<double> candidates = beta_candidates(options.mode, raw.view_positions);
   std::int64_t hi = static_cast<std::int64_t>(candidates.size());
   std::optional<ProbeOutcome> best;
+  std::unique_ptr<SpeculativeFinal> speculation;
   const bool carry = options.order == BetaProbeOrder::kCarry && !options.optimal_probes &&
                      (result.heuristic || options.heuristic_moves > 0);
   result.order = carry ? BetaProbeOrder::kCarry : BetaProbeOrder::kBisect;
   if (carry)
-    search_carry(raw, base, backend, effort, options, candidates, clock, result, best, hi);
+    search_carry(raw, base, backend, effort, options, candidates, clock, result, best, hi,
+                 speculation);
   else
     search_bisect(raw, base, backend, effort, options, candidates, clock, result, best, hi);
   result.next_candidate = hi < static_cast<std::int64_t>(candidates.size())
@@ -260,15 +348,20 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
     // selection. In the carry order that selection may come from a smaller candidate (its reach
     // is the larger one), so the final model is formulated anew; a final solve that ends without
     // a solution leaves the result at the probe's own beta and model.
-    const double final_beta = carry ? candidates[static_cast<std::size_t>(
-                                          std::min<std::int64_t>(best->probe.reach, hi - 1))]
-                                    : best->probe.beta;
+    const double final_beta =
+        carry ? candidates[static_cast<std::size_t>(final_index(*best, hi))] : best->probe.beta;
     const bool needed =
         best->solution.status != SolveStatus::kOptimal || final_beta != best->probe.beta;
+    if (speculation &&
+        !(needed && speculation->matches(final_index(*best, hi), best->solution.columns)))
+      speculation.reset();  // cancelled: not the final solve the search needs
     if (needed && !clock.expired()) {
       SolverOptions final_options = effort;
       final_options.initial_solution = best->solution.columns;
-      ProbeOutcome final = run_probe(raw, base, final_beta, backend, final_options, options, clock);
+      ProbeOutcome final =
+          speculation ? speculation->take(solver_options.interrupt)
+                      : run_probe(raw, base, final_beta, backend, final_options, options, clock);
+      speculation.reset();
       result.probes.push_back(final.probe);
       if (final.solution.status == SolveStatus::kInfeasible)
         throw std::logic_error("internal: beta " + format_double(final_beta) +

@@ -20,7 +20,9 @@
 //   end decide the one candidate just above the largest known feasible one: a proof of
 //   infeasibility there ends the search, a solution moves it up by its reach. So an exact back
 //   end spends its effort on one infeasibility proof (plus one per heuristic miss) and the
-//   final optimum, instead of on every probe.
+//   final optimum, instead of on every probe. Those two solves are independent (the final one
+//   starts from the selection already in hand), so they run at once on two threads
+//   (speculative_final below).
 // Both orders end with the optimum at the largest feasible candidate (started from the cheapest
 // selection known to be feasible there) and both give the same beta and optimum: every claim of
 // feasibility is a checked selection and every claim of infeasibility a proof of the back end
@@ -85,6 +87,12 @@ struct BetaSearchOptions {
   std::int64_t heuristic_moves = 3000;
   // A heuristic back end's moves per probe when the solver options set no move budget.
   std::int64_t heuristic_backend_moves = 10000;
+  // Carry order with a back end that allows concurrent solves, on a machine with two or more
+  // hardware threads: while the back end decides the candidate just above the largest known
+  // feasible one, the final optimum at that feasible one runs on a second thread (it is the
+  // result whenever the decision is "infeasible", the usual case). The result is the same as
+  // without it; a speculation the decision makes useless is cancelled.
+  bool speculative_final = true;
 };
 
 struct BetaSearchResult {

@@ -40,6 +40,9 @@ class Backend {
   [[nodiscard]] virtual std::string name() const = 0;
   // True when the back end can prove optimality and infeasibility (exact, cbc).
   [[nodiscard]] virtual bool is_exact() const = 0;
+  // True when solve() keeps no state in the object, so that two solves may run at once on one
+  // back end (the beta search overlaps two probes on two cores). False unless a back end says so.
+  [[nodiscard]] virtual bool concurrent_solves() const { return false; }
   virtual Solution solve(const Instance& model, const SolverOptions& options) = 0;
 };
 

@@ -39,6 +39,7 @@ class BranchAndBoundBackend final : public Backend {
  public:
   [[nodiscard]] std::string name() const override { return "exact"; }
   [[nodiscard]] bool is_exact() const override { return true; }
+  [[nodiscard]] bool concurrent_solves() const override { return true; }
   Solution solve(const Instance& model, const SolverOptions& options) override;
 };
 

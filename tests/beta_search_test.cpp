@@ -228,6 +228,35 @@ TEST(BetaSearch, CarryOrderAgreesWithBisection) {
   EXPECT_GT(fewer, cases / 2) << "the carry order should need fewer back-end probes";
 }
 
+// The speculative final solve (on a second thread, while the back end decides the candidate
+// above) changes nothing but time: the same probes, statuses, objectives and selection.
+TEST(BetaSearch, SpeculativeFinalGivesTheSameSearch) {
+  BranchAndBoundBackend exact;
+  for (std::uint64_t seed : {7, 11}) {
+    const Instance raw = cap_instance_on(spiral_views(40), seed, 120);
+    for (int a : {2, 3}) {
+      BetaSearchOptions serial{.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false};
+      serial.speculative_final = false;
+      BetaSearchOptions speculative = serial;
+      speculative.speculative_final = true;
+      const BetaSearchResult one = search_beta(raw, alpha(a), exact, {}, serial);
+      const BetaSearchResult two = search_beta(raw, alpha(a), exact, {}, speculative);
+      ASSERT_TRUE(one.found && two.found);
+      EXPECT_EQ(two.beta, one.beta);
+      EXPECT_EQ(two.next_candidate, one.next_candidate);
+      EXPECT_EQ(two.solution.columns, one.solution.columns);
+      EXPECT_EQ(two.solution.status, SolveStatus::kOptimal);
+      ASSERT_EQ(two.probes.size(), one.probes.size());
+      for (std::size_t k = 0; k < one.probes.size(); ++k) {
+        EXPECT_EQ(two.probes[k].beta, one.probes[k].beta) << k;
+        EXPECT_EQ(two.probes[k].status, one.probes[k].status) << k;
+        EXPECT_EQ(two.probes[k].views, one.probes[k].views) << k;
+        EXPECT_EQ(two.probes[k].method, one.probes[k].method) << k;
+      }
+    }
+  }
+}
+
 TEST(BetaSearch, SelectionReachIsTheLargestCandidateBelowEveryThreshold) {
   // Four views on a line at 0, 1, 3, 7: d_min = 1, 1, 2, 4.
   const std::vector<Eigen::Vector3d> p{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {7, 0, 0}};

@@ -25,6 +25,7 @@
 #include "formulations/formulation.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/backend.hpp"
+#include "solvers/branch_and_bound.hpp"
 #include "solvers/child_process.hpp"
 #include "solvers/deadline.hpp"
 #include "tests/synthetic_view_planning.hpp"
@@ -179,6 +180,39 @@ TEST(TimeLimit, BetaSearchHonoursItsTotalLimit) {
       }
     }
   }
+}
+
+// An interrupt while the carry order's back end and its speculative final solve run on two
+// threads stops both promptly; the search says it is undecided.
+TEST(TimeLimit, BetaSearchStopsBothThreadsWhenInterrupted) {
+  const Instance raw = hard_view_instance();
+  FormulationOptions f;
+  f.alpha = 4;
+  f.start_view = ColumnIndex(0);
+  BranchAndBoundBackend exact;
+  std::atomic<bool> interrupt{false};
+  SolverOptions options;
+  options.interrupt = &interrupt;
+  BetaSearchOptions search;
+  search.optimal_probes = false;
+  search.speculative_final = true;
+  search.heuristic_moves = 300;  // short checks: the back end starts well before the interrupt
+  std::thread presser([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    interrupt.store(true);
+  });
+  const Deadline clock;
+  const BetaSearchResult r = search_beta(raw, f, exact, options, search);
+  const double seconds = clock.elapsed();
+  presser.join();
+  EXPECT_LE(seconds, allowed(0.3));
+  EXPECT_FALSE(r.decided) << "the instance is too easy to test an interrupt";
+  // The heuristic checks found a feasible beta before the interrupt, so the back end's probe
+  // had a speculative final solve beside it.
+  ASSERT_TRUE(r.found);
+  EXPECT_GE(r.backend_probes(), 1);
+  const Verdict v = check_solution(r.model.model, r.solution);
+  EXPECT_TRUE(v.ok) << v.problem;
 }
 
 // `osvp plan --time-limit`: every solve of the plan's beta search stays within the per-solve
