@@ -13,6 +13,7 @@
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "solvers/deadline.hpp"
+#include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 
 namespace osvp {
@@ -218,6 +219,7 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
                   BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi,
                   std::unique_ptr<SpeculativeFinal>& speculation) {
   LocalSearchBackend heuristic;
+  GreedyBackend greedy;
   const bool exact = backend.is_exact();
   // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
   // candidates[hi] is infeasible (or hi = size); the heuristic failed at soft_hi (or soft_hi =
@@ -251,7 +253,11 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     if (!heuristic_step && lo >= 0 && best && can_speculate(backend, options))
       speculation = speculate_final(raw, base, backend, solver_options, options, candidates, clock,
                                     *best, lo);
-    Backend& by = heuristic_step && exact ? static_cast<Backend&>(heuristic) : backend;
+    // Candidate 0 adds no distance constraints: without conflicts of its own the model is a
+    // plain cover, which greedy decides at once, where the local search would spend its moves
+    // making the cover cheaper, which no probe needs.
+    Backend& check = t == 0 && raw.conflicts.empty() ? static_cast<Backend&>(greedy) : heuristic;
+    Backend& by = heuristic_step && exact ? check : backend;
     if (heuristic_step && exact) probe_options.move_budget = options.heuristic_moves;
     ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
     if (heuristic_step && exact) outcome.probe.method = BetaProbeMethod::kHeuristic;

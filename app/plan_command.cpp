@@ -92,6 +92,10 @@ void add_plan_command(CLI::App& app, CommandContext& context) {
                   "carry (results carry across probes, heuristic check first) or bisect (paper)")
       ->check(CLI::IsMember({"carry", "bisect"}))
       ->capture_default_str();
+  cmd->add_flag(
+      "--serial-probes", [&o](std::int64_t) { o.speculative_final = false; },
+      "carry: solve the final optimum after the last back-end probe instead of beside "
+      "it on a second core (same result)");
   cmd->add_option("--solver", o.solver, "back end: exact, cbc, local-search, greedy, lp-ipopt")
       ->capture_default_str();
   cmd->add_option("--views", o.views,

@@ -12,9 +12,11 @@
 //   --repeats N     median of N runs of every plan
 //   --views N|FILE  candidate views: N (Tammes on the hemisphere) or a file of unit vectors
 //   --orders LIST   beta probe orders run in turn on every row (the old order, bisect, beside
-//                   the new one in one run of one binary); with two, a row-by-row table of
-//                   beta and view count. "cpu s" is the process CPU time of the plan: on a
-//                   machine shared with builds it is the figure that means the same work.
+//                   the new one in one run of one binary; carry-serial is carry with its final
+//                   solve after the last probe instead of on a second core); with two, a
+//                   row-by-row table of beta and view count. "cpu s" is the process CPU time of the
+//                   plan: on a machine shared with builds it is the figure that means the same
+//                   work.
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -71,10 +73,12 @@ int main(int argc, char** argv) {
       ->check(view_count_or_file())
       ->capture_default_str();
   app.add_option("--orders", orders,
-                 "beta probe orders, each run on every mesh and alpha in turn (carry, bisect); "
+                 "beta probe orders, each run on every mesh and alpha in turn (carry, "
+                 "carry-serial: carry without the speculative final solve on a second core, "
+                 "bisect); "
                  "with two, a table compares beta and views row by row")
       ->delimiter(',')
-      ->check(CLI::IsMember({"carry", "bisect"}))
+      ->check(CLI::IsMember({"carry", "carry-serial", "bisect"}))
       ->capture_default_str();
   bench::parse_command_line(app, argc, argv);
   const std::regex pattern(filter);
@@ -92,7 +96,9 @@ int main(int argc, char** argv) {
         o.mesh = mesh.file;
         o.views = views;
         o.alpha = alpha;
-        o.beta_probe_order = *beta_probe_order_from_name(order);
+        const bool serial = order == "carry-serial";
+        o.beta_probe_order = *beta_probe_order_from_name(serial ? "carry" : order);
+        o.speculative_final = !serial;
         std::vector<double> total, cpu, instance, search, path;
         PlanResult plan;
         for (int r = 0; r < repeats; ++r) {

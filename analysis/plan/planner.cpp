@@ -174,6 +174,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       bs.presolve = options.presolve;
       bs.optimal_probes = options.optimal_probes;
       bs.order = options.beta_probe_order;
+      bs.speculative_final = options.speculative_final;
       bs.total_time_limit_seconds = std::max(0.0, total.remaining());
       plan.search = search_beta(raw, f, *backend, so, bs);
       timer.done("beta search and solve");
