@@ -82,9 +82,9 @@ struct BetaSearchOptions {
   // end, implies the paper's bisection.
   BetaProbeOrder order = BetaProbeOrder::kCarry;
   // Carry order: local-search moves of the heuristic check before a back-end probe. Measured on
-  // the public meshes: feasible probes near beta* are found within 1000 moves; a failing check
-  // of 3000 moves costs about 20 ms.
-  std::int64_t heuristic_moves = 3000;
+  // 14 public meshes x alpha 1-7: 1000 moves find every feasible probe that 3000 find (the same
+  // back-end probes on all 98 plans) at a third of the cost of a failing check.
+  std::int64_t heuristic_moves = 1000;
   // A heuristic back end's moves per probe when the solver options set no move budget.
   std::int64_t heuristic_backend_moves = 10000;
   // Carry order with a back end that allows concurrent solves, on a machine with two or more
