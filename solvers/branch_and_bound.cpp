@@ -85,12 +85,21 @@ namespace {
 
 constexpr double kIntegralityTolerance = 1e-6;
 // Strong branching: at most this many unreliable candidates per node, stop after this many
-// without improvement, this many dual simplex pivots per child; pseudocosts are reliable after
-// this many observations per direction (measured on view-planning and OR-Library instances).
+// without improvement, between these many dual simplex pivots per child (a tenth of the
+// columns, clamped: the view-planning models of 100-150 columns show a child's bound within a
+// few pivots or not at all, and 40 there cost 30 % more LP iterations per proof, while the
+// OR-Library models of thousands of columns need the 40); pseudocosts are reliable after this
+// many observations per direction (measured on view-planning and OR-Library instances).
 constexpr int kStrongBranchingCandidates = 8;
 constexpr int kStrongBranchingLookahead = 4;
-constexpr int kStrongBranchingPivots = 40;
+constexpr int kStrongBranchingMinPivots = 15;
+constexpr int kStrongBranchingMaxPivots = 40;
 constexpr int kReliability = 2;
+// Lazy coverage rows (Search::build_lp): the LP starts with this many rows per column, and a
+// row enters when the LP solution misses its demand by more than the tolerance. At an LP optimum
+// of a view-planning model about 60-80 of its 300-900 voxel rows are tight.
+constexpr int kLazyRowsPerColumn = 2;
+constexpr double kLazyRowTolerance = 1e-7;
 
 struct TrailEntry {
   std::int32_t column;
@@ -134,7 +143,9 @@ class Search {
   double root_lp_bound();
 
  private:
-  SparseLp build_lp() const;
+  SparseLp build_lp();
+  std::int32_t add_violated_rows();
+  LpStatus solve_lp(const LpSolveLimits& limits);
   double cutoff() const {
     if (!std::isfinite(incumbent_cost_)) return kLpInfinity;
     return integral_costs_ ? incumbent_cost_ - 1.0 + kIntegralityTolerance
@@ -165,6 +176,7 @@ class Search {
   std::int32_t n_;
   bool integral_costs_;
   std::unique_ptr<DualSimplex> lp_;
+  std::vector<std::uint8_t> row_in_lp_;  // per model row: its coverage row is in lp_
   DualSimplex::Snapshot snapshot_, dive_snapshot_;
   std::vector<std::int64_t> conflict_start_;
   std::vector<ColumnIndex> conflict_adjacent_;
@@ -182,12 +194,12 @@ class Search {
   std::vector<double> pc_sum_[2];
   std::vector<std::int32_t> pc_count_[2];
   double leaf_bound_ = std::numeric_limits<double>::infinity();
-  std::int64_t nodes_ = 0, strong_branchings_ = 0, heuristic_calls_ = 0;
+  std::int64_t nodes_ = 0, strong_branchings_ = 0, heuristic_calls_ = 0, lazy_rows_added_ = 0;
   std::int32_t max_depth_ = 0;
   double root_bound_ = 0;
 };
 
-SparseLp Search::build_lp() const {
+SparseLp Search::build_lp() {
   SparseLp lp;
   lp.num_columns = n_;
   for (ColumnIndex j : index_range<ColumnIndex>(n_)) {
@@ -195,10 +207,25 @@ SparseLp Search::build_lp() const {
     lp.column_lower.push_back(0.0);
     lp.column_upper.push_back(1.0);
   }
+  // Lazy coverage rows: a model with more than kLazyRowsPerColumn rows per column starts with
+  // that many of its shortest rows (the hardest to cover) and gets the others when an LP
+  // solution violates them (add_violated_rows).
+  std::vector<RowIndex> rows;
+  for (RowIndex i : index_range<RowIndex>(model_.num_rows()))
+    if (model_.demand[i] > 0) rows.push_back(i);
+  const std::size_t initial = static_cast<std::size_t>(kLazyRowsPerColumn) * n_;
+  if (rows.size() > initial) {
+    std::stable_sort(rows.begin(), rows.end(), [&](RowIndex a, RowIndex b) {
+      return model_.matrix.row_size(a) < model_.matrix.row_size(b);
+    });
+    rows.resize(initial);
+    std::sort(rows.begin(), rows.end());
+  }
+  row_in_lp_.assign(static_cast<std::size_t>(model_.num_rows()), 0);
   std::vector<std::int32_t> cols;
   std::vector<double> ones;
-  for (RowIndex i : index_range<RowIndex>(model_.num_rows())) {
-    if (model_.demand[i] <= 0) continue;
+  for (RowIndex i : rows) {
+    row_in_lp_[static_cast<std::size_t>(i.value())] = 1;
     cols.clear();
     for (ColumnIndex j : model_.matrix.columns_of(i)) cols.push_back(j.value());
     ones.assign(cols.size(), 1.0);
@@ -211,6 +238,39 @@ SparseLp Search::build_lp() const {
     lp.add_row(cols, ones, -kLpInfinity, 1.0);
   }
   return lp;
+}
+
+std::int32_t Search::add_violated_rows() {
+  const std::span<const double> x = lp_->x();
+  SparseLp rows;
+  rows.num_columns = n_;
+  std::vector<std::int32_t> cols;
+  std::vector<double> ones;
+  for (RowIndex i : index_range<RowIndex>(model_.num_rows())) {
+    const auto r = static_cast<std::size_t>(i.value());
+    if (row_in_lp_[r] || model_.demand[i] <= 0) continue;
+    double activity = 0;
+    for (ColumnIndex j : model_.matrix.columns_of(i))
+      activity += x[static_cast<std::size_t>(j.value())];
+    if (activity >= model_.demand[i] - kLazyRowTolerance) continue;
+    cols.clear();
+    for (ColumnIndex j : model_.matrix.columns_of(i)) cols.push_back(j.value());
+    ones.assign(cols.size(), 1.0);
+    rows.add_row(cols, ones, model_.demand[i], kLpInfinity);
+    row_in_lp_[r] = 1;
+  }
+  lp_->add_rows(rows);
+  lazy_rows_added_ += rows.num_rows();
+  return rows.num_rows();
+}
+
+// An LP optimum satisfies every coverage row, the lazy ones included; the other outcomes
+// (bound, cutoff, infeasibility) hold for the rows in the LP and so for the model.
+LpStatus Search::solve_lp(const LpSolveLimits& limits) {
+  for (;;) {
+    const LpStatus status = lp_->solve(limits);
+    if (status != LpStatus::kOptimal || add_violated_rows() == 0) return status;
+  }
 }
 
 bool Search::fix(std::int32_t column, std::int8_t value) {
@@ -439,7 +499,7 @@ double Search::strong_branch(std::int32_t column, std::int8_t value) {
   lp_->save(snapshot_);
   lp_->set_column_bounds(column, value, value);
   LpSolveLimits limits;
-  limits.max_iterations = kStrongBranchingPivots;
+  limits.max_iterations = std::clamp(n_ / 10, kStrongBranchingMinPivots, kStrongBranchingMaxPivots);
   limits.cutoff = cutoff();
   limits.deadline = &clock_;
   const LpStatus status = lp_->solve(limits);
@@ -516,7 +576,7 @@ double Search::root_lp_bound() {
   for (ColumnIndex j : model_.fixed_columns) lp_->set_column_bounds(j.value(), 1, 1);
   LpSolveLimits limits;
   limits.deadline = &clock_;
-  const LpStatus status = lp_->solve(limits);
+  const LpStatus status = solve_lp(limits);
   if (status == LpStatus::kInfeasible) return std::numeric_limits<double>::infinity();
   if (status == LpStatus::kOptimal || status == LpStatus::kCutoff)
     return std::max(0.0, lp_->safe_lower_bound());
@@ -589,7 +649,7 @@ Solution Search::run() {
       LpSolveLimits limits;
       limits.cutoff = cutoff();
       limits.deadline = &clock_;
-      const LpStatus status = lp_->solve(limits);
+      const LpStatus status = solve_lp(limits);
       if (status == LpStatus::kTimeLimit) {
         stack.push_back(node);  // still open, with its parent's bound
         timed_out = true;
@@ -702,6 +762,7 @@ Solution Search::run() {
   s.set_statistic("root_bound", root_bound_);
   s.set_statistic("lp_iterations", static_cast<double>(lp_->iterations()));
   s.set_statistic("strong_branchings", static_cast<double>(strong_branchings_));
+  s.set_statistic("lazy_rows_added", static_cast<double>(lazy_rows_added_));
   s.set_statistic("max_depth", max_depth_);
   s.set_statistic("time_first_incumbent", time_first_incumbent_);
   s.set_statistic("time_best_incumbent", time_best_incumbent_);

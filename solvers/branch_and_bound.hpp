@@ -8,6 +8,12 @@
 //   Lagrangian bound reaches the cutoff. The conflict pairs enter the LP as clique rows
 //   sum_{j in Q} x_j <= 1 from a greedy edge-clique cover of the conflict graph: cliques are
 //   stronger than pairs and far fewer (neighbouring views conflict in groups).
+// - Lazy coverage rows: a model with many more rows than columns (view planning: 300-900 voxel
+//   rows on 130 views, of which 60-80 are tight at an LP optimum) starts its LP with the
+//   2 x columns shortest rows; after every node LP optimum the rows it violates enter
+//   (DualSimplex::add_rows keeps the basis). Every LP bound of the subset is a bound of the
+//   model, and an LP optimum is one of the whole LP once no row is violated; each pivot costs
+//   O(rows in the LP), so the proofs run on a third of the rows.
 // - Every bound used to prune is a safe bound (valid for any duals), every LP infeasibility a
 //   verified Farkas ray, and propagation is exact combinatorics, so "optimal" and "infeasible"
 //   are proofs, not floating-point opinions.

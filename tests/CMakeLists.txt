@@ -6,6 +6,7 @@ add_executable(osvp_tests
   cli_test.cpp
   cover_state_test.cpp
   beta_search_test.cpp
+  dual_simplex_test.cpp
   exact_test.cpp
   independence_bound_test.cpp
   symmetry_test.cpp

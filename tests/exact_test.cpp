@@ -35,6 +35,34 @@ TEST(Exact, MatchesBruteForceOnRandomMultiCoverWithConflicts) {
   EXPECT_GT(infeasible, 5) << "the sample should contain infeasible instances too";
 }
 
+// Models with more rows than the LP starts with (lazy coverage rows): the same optima and
+// infeasibility proofs as CBC, and the rows left out at first do enter the LP.
+TEST(Exact, AgreesWithCbcWithLazyRows) {
+  BranchAndBoundBackend exact;
+  CbcBackend cbc;
+  int lazy = 0, optimal = 0, infeasible = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    // Even seeds: demand 3 and many conflicts (often infeasible).
+    const Instance in = testing::random_instance(2000 + seed, {.rows = 150,
+                                                               .columns = 30,
+                                                               .density = 0.3,
+                                                               .max_demand = seed % 2 ? 2 : 3,
+                                                               .conflicts = seed % 2 ? 8 : 40});
+    const Solution a = solve_checked(exact, in, {});
+    const Solution b = solve_checked(cbc, in, {});
+    ASSERT_EQ(a.status, b.status) << "seed " << seed;
+    if (a.status == SolveStatus::kOptimal) {
+      EXPECT_DOUBLE_EQ(a.objective, b.objective) << "seed " << seed;
+      ++optimal;
+    }
+    infeasible += a.status == SolveStatus::kInfeasible;
+    lazy += a.statistic("lazy_rows_added") > 0 ? 1 : 0;
+  }
+  EXPECT_GE(optimal, 3);
+  EXPECT_GE(infeasible, 1);
+  EXPECT_GE(lazy, 3) << "the sample should need rows the LP did not start with";
+}
+
 TEST(Exact, CbcMatchesBruteForce) {
   CbcBackend cbc;
   for (std::uint64_t seed = 1; seed <= 25; ++seed) {

@@ -45,20 +45,7 @@ DualSimplex::DualSimplex(SparseLp lp, std::uint64_t seed)
   const auto n = static_cast<std::size_t>(n_);
   const auto m = static_cast<std::size_t>(m_);
   cap_ = std::min(n, m);
-  col_start_.assign(n + 1, 0);
-  for (std::int32_t j : row_cols_) ++col_start_[static_cast<std::size_t>(j) + 1];
-  for (std::size_t j = 0; j < n; ++j) col_start_[j + 1] += col_start_[j];
-  col_rows_.resize(row_cols_.size());
-  col_vals_.resize(row_cols_.size());
-  std::vector<std::int64_t> next(col_start_.begin(), col_start_.end() - 1);
-  for (std::size_t i = 0; i < m; ++i) {
-    for (std::int64_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(k)]);
-      const auto at = static_cast<std::size_t>(next[j]++);
-      col_rows_[at] = static_cast<std::int32_t>(i);
-      col_vals_[at] = row_vals_[static_cast<std::size_t>(k)];
-    }
-  }
+  build_column_form();
   true_cost_.assign(n + m, 0.0);
   lower_.assign(n + m, 0.0);
   upper_.assign(n + m, 0.0);
@@ -92,6 +79,93 @@ DualSimplex::DualSimplex(SparseLp lp, std::uint64_t seed)
   work_variables_.assign(n + m, 0.0);
   work_tau_.assign(n + m, 0.0);
   reset_to_slack_basis();
+}
+
+void DualSimplex::build_column_form() {
+  const auto n = static_cast<std::size_t>(n_);
+  const auto m = static_cast<std::size_t>(m_);
+  col_start_.assign(n + 1, 0);
+  for (std::int32_t j : row_cols_) ++col_start_[static_cast<std::size_t>(j) + 1];
+  for (std::size_t j = 0; j < n; ++j) col_start_[j + 1] += col_start_[j];
+  col_rows_.resize(row_cols_.size());
+  col_vals_.resize(row_cols_.size());
+  std::vector<std::int64_t> next(col_start_.begin(), col_start_.end() - 1);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::int64_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const auto j = static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(k)]);
+      const auto at = static_cast<std::size_t>(next[j]++);
+      col_rows_[at] = static_cast<std::int32_t>(i);
+      col_vals_[at] = row_vals_[static_cast<std::size_t>(k)];
+    }
+  }
+}
+
+void DualSimplex::add_rows(const SparseLp& rows) {
+  const std::int32_t added = rows.num_rows();
+  if (added == 0) return;
+  const auto n = static_cast<std::size_t>(n_);
+  const auto old_m = static_cast<std::size_t>(m_);
+  const std::int64_t offset = row_start_.back();
+  for (std::size_t i = 1; i < rows.row_start.size(); ++i)
+    row_start_.push_back(offset + rows.row_start[i]);
+  row_cols_.insert(row_cols_.end(), rows.row_columns.begin(), rows.row_columns.end());
+  row_vals_.insert(row_vals_.end(), rows.row_values.begin(), rows.row_values.end());
+  m_ += added;
+  const auto m = static_cast<std::size_t>(m_);
+  build_column_form();
+  // Kernel capacity min(n, m) may grow: re-lay K^{-1} out with the new stride.
+  const std::size_t cap = std::min(n, m);
+  if (cap > cap_) {
+    std::vector<double> wider(cap * cap, 0.0);
+    const auto k = basic_columns_.size();
+    for (std::size_t c = 0; c < k; ++c)
+      for (std::size_t r = 0; r < k; ++r) wider[c * cap + r] = kinv_[c * cap_ + r];
+    kinv_ = std::move(wider);
+    cap_ = cap;
+    rho_.resize(cap_, 0.0);
+  }
+  true_cost_.resize(n + m, 0.0);
+  cost_.resize(n + m, 0.0);
+  lower_.resize(n + m, 0.0);
+  upper_.resize(n + m, 0.0);
+  for (std::size_t i = old_m; i < m; ++i) {
+    lower_[n + i] = rows.row_lower[i - old_m];
+    upper_[n + i] = rows.row_upper[i - old_m];
+  }
+  x_.resize(n + m, 0.0);
+  d_.resize(n + m, 0.0);
+  weight_.resize(n + m, 1.0);
+  status_.resize(n + m, kBasic);
+  row_slot_.resize(m, -1);
+  y_.resize(m, 0.0);
+  alpha_.resize(n + m, 0.0);
+  column_.resize(n + m, 0.0);
+  work_rows_.resize(m, 0.0);
+  work_flips_.resize(m, 0.0);
+  work_rho_rows_.resize(m, 0.0);
+  work_variables_.resize(n + m, 0.0);
+  work_tau_.resize(n + m, 0.0);
+  // The new logicals are basic: their values are the rows' activities, their DSE weights those
+  // of loose rows (compute_dse_weights, for these rows only).
+  const auto k = basic_columns_.size();
+  std::vector<double> w(k);
+  for (std::size_t i = old_m; i < m; ++i) {
+    double activity = 0;
+    std::fill(w.begin(), w.end(), 0.0);
+    for (std::int64_t e = row_start_[i]; e < row_start_[i + 1]; ++e) {
+      const auto j = static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)]);
+      const double g = row_vals_[static_cast<std::size_t>(e)];
+      activity += g * x_[j];
+      const std::int32_t c = column_slot_[j];
+      if (c < 0) continue;
+      const double* line = &kinv_[static_cast<std::size_t>(c) * cap_];
+      for (std::size_t r = 0; r < k; ++r) w[r] += g * line[r];
+    }
+    x_[n + i] = activity;
+    double norm = 1.0;
+    for (double v : w) norm += v * v;
+    weight_[n + i] = norm;
+  }
 }
 
 void DualSimplex::reset_to_slack_basis() {
@@ -806,6 +880,8 @@ void DualSimplex::save(Snapshot& s) const {
 }
 
 void DualSimplex::restore(const Snapshot& s) {
+  if (s.status.size() != status_.size())
+    throw std::logic_error("internal: dual simplex snapshot from before add_rows restored");
   status_ = s.status;
   x_ = s.x;
   d_ = s.d;

@@ -91,6 +91,13 @@ class DualSimplex {
 
   LpStatus solve(const LpSolveLimits& limits = {});
 
+  // Appends rows (lazy constraints: `rows` has num_columns() columns, its costs and column
+  // bounds are ignored). Each new row's logical enters the basis, so the basis stays dual
+  // feasible and the next solve() re-optimizes from it (primal infeasible where a new row is
+  // violated). Snapshots saved before the call cannot be restored after it. Cost: O(nonzeros)
+  // to rebuild the column form, plus O(k * new nonzeros) for the new rows' DSE weights.
+  void add_rows(const SparseLp& rows);
+
   // Primal values of the structurals (meaningful after kOptimal).
   [[nodiscard]] std::span<const double> x() const {
     return {x_.data(), static_cast<std::size_t>(n_)};
@@ -120,6 +127,7 @@ class DualSimplex {
   bool is_structural(std::int32_t v) const { return v < n_; }
   std::int32_t row_of_logical(std::int32_t v) const { return v - n_; }
 
+  void build_column_form();  // col_* from row_* (m_ rows)
   void reset_to_slack_basis();
   bool refactor(bool exact_weights);  // false if K is singular
   void compute_primal();
