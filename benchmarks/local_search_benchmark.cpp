@@ -12,13 +12,17 @@
 //                           synthetic_view_planning.hpp, 144 views, alpha 1-7, two betas each)
 //                           at 0.1 s against the same search run for 3 s with another seed; the
 //                           reference is the better of the two runs, not a proved optimum.
-//   --compare               instead: the search without and with Lagrangian pricing
-//                           (LocalSearchOptions::lagrangian_pricing) side by side in one run, at
-//                           --limits (default 2,10) seconds of thread CPU time and --seeds
-//                           (default 1-5): best, median, gap of the median to the best known,
-//                           median time to best, Lagrangian bound; a run stops early at a proved
-//                           optimum of known-optima.tsv (it cannot improve on it), or when the
-//                           search proves optimality itself.
+//   --compare               instead: the search before and after core pricing (before:
+//                           Lagrangian pricing with full subgradient steps, the configuration
+//                           of issue 18's start; after: the defaults, LocalSearchOptions::
+//                           core_pricing) side by side in one run, at --limits (default 2,10)
+//                           seconds of thread CPU time, seeds --seeds (default 1-5) on the
+//                           instances matching --large (default rail, scpcyc, scpclr, stn,
+//                           scpnr) and --small-seeds (default 1-1) on the others: best, median,
+//                           gap of the median to the best known, median time to best,
+//                           Lagrangian bound; a run stops early at a proved optimum of
+//                           known-optima.tsv (it cannot improve on it), or when the search
+//                           proves optimality itself.
 // Every result passes the independent checker (solve_checked). The search runs to the time
 // limit (or stops earlier when it proves optimality), so "time to best" is when the best was
 // found, on one run with the given seed.
@@ -47,7 +51,22 @@ struct Args {
   bool compare = false;
   std::vector<double> limits = {2.0, 10.0};
   std::uint64_t first_seed = 1, last_seed = 5;
+  std::uint64_t first_small_seed = 1, last_small_seed = 1;
+  std::string large = "rail.*|scpcyc.*|scpclr.*|stn.*|scpnr.*";
 };
+
+bool parse_seeds(const std::string& text, const char* flag, std::uint64_t& lo, std::uint64_t& hi) {
+  int a = 0, b = 0;
+  if (!bench::parse_alpha_range(text, a, b)) {
+    std::fprintf(stderr,
+                 "osvp_bench_local_search: error: %s must be LO-HI with 1 <= LO <= HI, not '%s'\n",
+                 flag, text.c_str());
+    return false;
+  }
+  lo = static_cast<std::uint64_t>(a);
+  hi = static_cast<std::uint64_t>(b);
+  return true;
+}
 
 Args parse(int argc, char** argv) {
   Args args;
@@ -73,19 +92,17 @@ Args parse(int argc, char** argv) {
       ->delimiter(',')
       ->check(bench::positive_number())
       ->capture_default_str();
-  std::string seeds = "1-5";
-  app.add_option("--seeds", seeds, "--compare: seeds LO-HI")->capture_default_str();
+  std::string seeds = "1-5", small_seeds = "1-1";
+  app.add_option("--seeds", seeds, "--compare: seeds LO-HI of the --large instances")
+      ->capture_default_str();
+  app.add_option("--small-seeds", small_seeds, "--compare: seeds LO-HI of the other instances")
+      ->capture_default_str();
+  app.add_option("--large", args.large, "--compare: instances (regex) run with --seeds")
+      ->capture_default_str();
   bench::parse_command_line(app, argc, argv);
-  int lo = 0, hi = 0;
-  if (!bench::parse_alpha_range(seeds, lo, hi)) {
-    std::fprintf(stderr,
-                 "osvp_bench_local_search: error: --seeds must be LO-HI with 1 <= LO <= "
-                 "HI, not '%s'\n",
-                 seeds.c_str());
+  if (!parse_seeds(seeds, "--seeds", args.first_seed, args.last_seed) ||
+      !parse_seeds(small_seeds, "--small-seeds", args.first_small_seed, args.last_small_seed))
     std::exit(2);
-  }
-  args.first_seed = static_cast<std::uint64_t>(lo);
-  args.last_seed = static_cast<std::uint64_t>(hi);
   if (weighted->count() > 0 && unicost->count() == 0) args.unicost_limit = args.weighted_limit;
   return args;
 }
@@ -196,16 +213,16 @@ struct CompareRow {
   int at_best_known = 0;
 };
 
-CompareRow compare_runs(const Instance& in, const bench::KnownOptimum& k, double limit,
-                        bool pricing, const Args& args) {
+CompareRow compare_runs(const Instance& in, const bench::KnownOptimum& k, double limit, bool after,
+                        std::uint64_t first_seed, std::uint64_t last_seed) {
   LocalSearchOptions defaults;
   defaults.clock = LocalSearchClock::kThreadCpu;
-  defaults.lagrangian_pricing = pricing;
+  defaults.core_pricing = after;
   if (k.proven) defaults.target_objective = k.best;
   LocalSearchBackend backend(defaults);
   std::vector<double> found, to_best, bounds;
   CompareRow row;
-  for (std::uint64_t seed = args.first_seed; seed <= args.last_seed; ++seed) {
+  for (std::uint64_t seed = first_seed; seed <= last_seed; ++seed) {
     SolverOptions options;
     options.seed = seed;
     options.time_limit_seconds = limit;
@@ -224,28 +241,33 @@ CompareRow compare_runs(const Instance& in, const bench::KnownOptimum& k, double
 }
 
 void compare_table(const Args& args) {
-  const std::regex pattern(args.filter);
+  const std::regex pattern(args.filter), large(args.large);
   std::printf(
-      "local search without (base) and with Lagrangian pricing (priced), thread CPU time "
-      "limits, seeds %llu-%llu; a run stops at a proved optimum\n\n",
+      "local search before (full subgradient steps) and after core pricing, thread CPU time "
+      "limits, seeds %llu-%llu on the instances matching '%s', %llu-%llu on the others; a run "
+      "stops at a proved optimum\n\n",
       static_cast<unsigned long long>(args.first_seed),
-      static_cast<unsigned long long>(args.last_seed));
+      static_cast<unsigned long long>(args.last_seed), args.large.c_str(),
+      static_cast<unsigned long long>(args.first_small_seed),
+      static_cast<unsigned long long>(args.last_small_seed));
   std::printf(
       "| instance | best known | limit s | method | best | median | median gap %% | "
       "at best known | median time to best s | lower bound |\n");
   std::printf("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|\n");
-  const std::size_t seeds = args.last_seed - args.first_seed + 1;
   for (const auto& k : bench::known_optima()) {
     if (!std::regex_match(k.name, pattern)) continue;
+    const bool is_large = std::regex_match(k.name, large);
+    const std::uint64_t lo = is_large ? args.first_seed : args.first_small_seed;
+    const std::uint64_t hi = is_large ? args.last_seed : args.last_small_seed;
     const Instance in = read_instance(bench::data_file("benchmarks/" + k.file));
     for (double limit : args.limits) {
-      for (const bool pricing : {false, true}) {
-        const CompareRow r = compare_runs(in, k, limit, pricing, args);
-        std::printf("| %s | %.0f%s | %.3g | %s | %.0f | %.1f | %.2f | %d/%zu | %.3f | %.1f |\n",
-                    k.name.c_str(), k.best, k.proven ? "" : " (BKS)", limit,
-                    pricing ? "priced" : "base", r.best, r.median,
-                    100.0 * (r.median - k.best) / k.best, r.at_best_known, seeds,
-                    r.median_seconds_to_best, r.bound);
+      for (const bool after : {false, true}) {
+        const CompareRow r = compare_runs(in, k, limit, after, lo, hi);
+        std::printf(
+            "| %s | %.0f%s | %.3g | %s | %.0f | %.1f | %.2f | %d/%llu | %.3f | %.1f |\n",
+            k.name.c_str(), k.best, k.proven ? "" : " (BKS)", limit, after ? "after" : "before",
+            r.best, r.median, 100.0 * (r.median - k.best) / k.best, r.at_best_known,
+            static_cast<unsigned long long>(hi - lo + 1), r.median_seconds_to_best, r.bound);
         std::fflush(stdout);
       }
     }

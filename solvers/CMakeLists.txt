@@ -4,6 +4,7 @@ add_library(osvp_solvers STATIC
   branch_and_bound.cpp
   cbc_backend.cpp
   column_core.cpp
+  core_pricing.cpp
   cover_state.cpp
   greedy.cpp
   independence_bound.cpp

@@ -34,6 +34,18 @@ double lagrangian_value(const Instance& in, std::span<const double> u) {
   return static_cast<double>(value);
 }
 
+RowVector<double> initial_multipliers(const Instance& in) {
+  RowVector<double> u(static_cast<std::size_t>(in.num_rows()), 0.0);
+  for (RowIndex i : index_range<RowIndex>(in.num_rows())) {
+    if (in.demand[i] == 0) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (ColumnIndex j : in.matrix.columns_of(i))
+      best = std::min(best, in.cost[j] / static_cast<double>(in.matrix.column_size(j)));
+    u[i] = std::isfinite(best) ? best : 0.0;
+  }
+  return u;
+}
+
 double valid_lower_bound(const Instance& in, double lagrangian) {
   if (!std::isfinite(lagrangian)) return 0.0;
   double bound = lagrangian - 1e-9 * std::max(1.0, std::abs(lagrangian));
@@ -48,16 +60,8 @@ LagrangianResult optimize_lagrangian(const Instance& in, const LagrangianOptions
   ColumnVector<std::uint8_t> fixed(n, 0);
   for (ColumnIndex j : in.fixed_columns) fixed[j] = 1;
 
-  std::vector<double> u(m, 0.0);
-  if (options.start != nullptr) u = options.start->raw();
-  for (RowIndex i : index_range<RowIndex>(in.num_rows())) {
-    if (options.start != nullptr) break;
-    if (in.demand[i] == 0) continue;
-    double best = std::numeric_limits<double>::infinity();
-    for (ColumnIndex j : in.matrix.columns_of(i))
-      best = std::min(best, in.cost[j] / static_cast<double>(in.matrix.column_size(j)));
-    u[static_cast<std::size_t>(i.value())] = std::isfinite(best) ? best : 0.0;
-  }
+  std::vector<double> u =
+      options.start != nullptr ? options.start->raw() : initial_multipliers(in).raw();
 
   LagrangianResult result;
   result.multipliers = RowVector<double>(u);

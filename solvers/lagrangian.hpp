@@ -62,10 +62,14 @@ double lagrangian_value(const Instance& instance, std::span<const double> multip
 // rounding of the header comment.
 double valid_lower_bound(const Instance& instance, double lagrangian);
 
-// Subgradient optimization from options.start, or else from u_i = min over the columns j of row i
-// of cost_j / |rows(j)|. `should_stop` is asked before every step; true ends the optimization with
-// the best bound so far (still valid): this is how a caller's time limit and Ctrl-C reach the
-// steps, which do not look at a clock themselves. Empty: never.
+// The default start: u_i = min over the columns j of row i of cost_j / |rows(j)| (0 for a row of
+// demand 0 or without columns).
+RowVector<double> initial_multipliers(const Instance& instance);
+
+// Subgradient optimization from options.start, or else from initial_multipliers(instance).
+// `should_stop` is asked before every step; true ends the optimization with the best bound so far
+// (still valid): this is how a caller's time limit and Ctrl-C reach the steps, which do not look at
+// a clock themselves. Empty: never.
 LagrangianResult optimize_lagrangian(const Instance& instance, const LagrangianOptions& options,
                                      const std::function<bool()>& should_stop = {});
 

@@ -8,6 +8,7 @@
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/column_core.hpp"
+#include "solvers/core_pricing.hpp"
 #include "solvers/cover_state.hpp"
 #include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
@@ -293,7 +294,7 @@ class PricedSearch {
     lagrangian.max_iterations = first_iterations();
     lagrangian.initial_step = kFirstStep;
     const auto should_stop = [this] { return clock_.interrupted() || clock_.expired(); };
-    LagrangianResult prices = optimize_lagrangian(in_, lagrangian, should_stop);
+    LagrangianResult prices = first_pricing(lagrangian, greedy.columns, should_stop);
     lower_bound_ = std::max(options_.lower_bound, prices.lower_bound);
     const CoreOptions core_options;
     std::vector<ColumnIndex> columns =
@@ -330,7 +331,7 @@ class PricedSearch {
       lagrangian.start = &prices.multipliers;
       lagrangian.max_iterations = kRepriceIterations;
       lagrangian.initial_step = kRepriceStep;
-      prices = optimize_lagrangian(in_, lagrangian, should_stop);
+      prices = reprice(lagrangian, total.columns, should_stop);
       lower_bound_ = std::max(lower_bound_, prices.lower_bound);
       columns = select_core_columns(in_, prices.reduced_costs, total.columns, core_options);
     }
@@ -359,6 +360,43 @@ class PricedSearch {
   static constexpr std::int32_t kRepriceIterations = 100;
   static constexpr double kRepriceStep = 0.5;
   static constexpr std::int64_t kStallMoves = 50'000;  // moves without a new best end a round
+  // Core pricing: full steps before the first core, then rounds of core steps each priced on
+  // the full model (on rail507 the first pricing reaches 171.5 in about a third of the time
+  // the full steps take to reach 170.5; a core step costs about 3 % of a full one).
+  static constexpr std::int32_t kWarmUpIterations = 100;
+  static constexpr std::int32_t kFirstCoreRounds = 20;
+  static constexpr std::int32_t kCoreIterations = 100;
+  static constexpr double kCoreStep = 0.3;
+  static constexpr std::int32_t kRepriceCoreIterations = 300;
+
+  // With core pricing (options_.core_pricing) the steps run on cores, priced on the full model
+  // (solvers/core_pricing.hpp), after kWarmUpIterations full steps that make the first core
+  // worth pricing; without it, they run on the full model (the configuration before core
+  // pricing, kept for comparison).
+  LagrangianResult first_pricing(LagrangianOptions lagrangian, std::span<const ColumnIndex> keep,
+                                 const std::function<bool()>& should_stop) const {
+    if (!options_.core_pricing) return optimize_lagrangian(in_, lagrangian, should_stop);
+    lagrangian.max_iterations = std::min(lagrangian.max_iterations, kWarmUpIterations);
+    const LagrangianResult warm_up = optimize_lagrangian(in_, lagrangian, should_stop);
+    CorePricingOptions pricing;
+    pricing.lagrangian = lagrangian;
+    pricing.lagrangian.start = &warm_up.multipliers;
+    pricing.lagrangian.max_iterations = kCoreIterations;
+    pricing.lagrangian.initial_step = kCoreStep;
+    pricing.rounds = kFirstCoreRounds;
+    LagrangianResult r = optimize_lagrangian_on_cores(in_, keep, pricing, should_stop);
+    r.iterations += warm_up.iterations;
+    return r;
+  }
+  LagrangianResult reprice(const LagrangianOptions& lagrangian, std::span<const ColumnIndex> keep,
+                           const std::function<bool()>& should_stop) const {
+    if (!options_.core_pricing) return optimize_lagrangian(in_, lagrangian, should_stop);
+    CorePricingOptions pricing;
+    pricing.lagrangian = lagrangian;
+    pricing.lagrangian.max_iterations = kRepriceCoreIterations;
+    pricing.rounds = 1;
+    return optimize_lagrangian_on_cores(in_, keep, pricing, should_stop);
+  }
 
   std::int32_t first_iterations() const {
     if (options_.lagrangian_iterations > 0) return options_.lagrangian_iterations;

@@ -99,6 +99,9 @@ struct LocalSearchOptions {
   // alone, as before pricing existed.
   bool lagrangian_pricing = true;
   std::int32_t lagrangian_iterations = 0;  // subgradient steps; 0: by the model's size
+  // With pricing on models searched on a core: the subgradient steps run on cores, priced on the
+  // full model (solvers/core_pricing.hpp); false: on the full model.
+  bool core_pricing = true;
   // A valid lower bound on the optimum known to the caller: reported, and the search stops as
   // proved optimal when its best reaches it.
   double lower_bound = 0.0;
