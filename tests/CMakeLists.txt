@@ -26,6 +26,7 @@ add_executable(osvp_tests
   views_test.cpp
   visibility_test.cpp
   voxels_test.cpp
+  core_pricing_test.cpp
   lagrangian_test.cpp
   local_search_test.cpp
   capture_test.cpp
