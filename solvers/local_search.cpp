@@ -299,8 +299,7 @@ class PricedSearch {
     const CoreOptions core_options;
     std::vector<ColumnIndex> columns =
         select_core_columns(in_, prices.reduced_costs, greedy.columns, core_options);
-    if (in_.num_columns() < kCoreMinColumnsPerRow * in_.num_rows() ||
-        2 * columns.size() > static_cast<std::size_t>(in_.num_columns())) {
+    if (!searched_on_cores() || 2 * columns.size() > static_cast<std::size_t>(in_.num_columns())) {
       LocalSearchOptions sub = remaining_options();
       WeightedSearch search(in_, sub);
       return shifted(search.run(start));
@@ -367,15 +366,21 @@ class PricedSearch {
   static constexpr std::int32_t kFirstCoreRounds = 20;
   static constexpr std::int32_t kCoreIterations = 100;
   static constexpr double kCoreStep = 0.3;
-  static constexpr std::int32_t kRepriceCoreIterations = 300;
+  static constexpr std::int32_t kRepriceCoreRounds = 3;
+  static constexpr std::int32_t kRepriceCoreIterations = 100;
 
-  // With core pricing (options_.core_pricing) the steps run on cores, priced on the full model
-  // (solvers/core_pricing.hpp), after kWarmUpIterations full steps that make the first core
-  // worth pricing; without it, they run on the full model (the configuration before core
-  // pricing, kept for comparison).
+  bool searched_on_cores() const {
+    return in_.num_columns() >= kCoreMinColumnsPerRow * in_.num_rows();
+  }
+
+  // On models searched on cores, with core pricing (options_.core_pricing), the steps run on
+  // cores, priced on the full model (solvers/core_pricing.hpp), after kWarmUpIterations full
+  // steps that make the first core worth pricing; otherwise they run on the full model (without
+  // core pricing: the configuration before it, kept for comparison).
   LagrangianResult first_pricing(LagrangianOptions lagrangian, std::span<const ColumnIndex> keep,
                                  const std::function<bool()>& should_stop) const {
-    if (!options_.core_pricing) return optimize_lagrangian(in_, lagrangian, should_stop);
+    if (!options_.core_pricing || !searched_on_cores())
+      return optimize_lagrangian(in_, lagrangian, should_stop);
     lagrangian.max_iterations = std::min(lagrangian.max_iterations, kWarmUpIterations);
     const LagrangianResult warm_up = optimize_lagrangian(in_, lagrangian, should_stop);
     CorePricingOptions pricing;
@@ -394,7 +399,7 @@ class PricedSearch {
     CorePricingOptions pricing;
     pricing.lagrangian = lagrangian;
     pricing.lagrangian.max_iterations = kRepriceCoreIterations;
-    pricing.rounds = 1;
+    pricing.rounds = kRepriceCoreRounds;
     return optimize_lagrangian_on_cores(in_, keep, pricing, should_stop);
   }
 

@@ -374,16 +374,18 @@ TEST(LocalSearch, IncrementalStateEqualsARecomputationAfterEveryMove) {
 // Many columns per row (as rail507): Lagrangian pricing restricts the search to a core in rounds.
 // The result passes the checker, matches the exact back end's proved optimum, reports a
 // Lagrangian bound between the LP-free trivial bound 0 and that optimum, and is the same bits for
-// the same seed and move budget. Without pricing the bound stays 0.
+// the same seed and move budget, with the steps on cores (core pricing) and on the full model.
+// Without pricing the bound stays 0.
 TEST(LocalSearch, PricedSearchOnACoreReachesTheExactOptimumWithAValidBound) {
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Instance in = testing::random_instance(
-        seed,
+        (seed + 1) / 2,
         {.rows = 12, .columns = 400, .density = 0.05, .max_demand = 1, .conflicts = 0, .fixed = 0});
     BranchAndBoundBackend exact;
     const Solution opt = solve_checked(exact, in, {});
     ASSERT_EQ(opt.status, SolveStatus::kOptimal) << in.name;
     LocalSearchOptions o;
+    o.core_pricing = seed % 2 == 1;
     o.move_budget = 150000;
     o.seed = seed;
     const LocalSearchResult r = improve_by_local_search(in, {}, o);
