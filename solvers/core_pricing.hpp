@@ -14,7 +14,7 @@
 // rounding).
 //
 // Why: a subgradient step costs O(nonzeros of the model it runs on). On rail507 (63009 columns,
-// 409349 nonzeros) a core holds about 3 % of the columns, so the steps are about 30 times
+// 409349 nonzeros) a core holds 2000-2700 columns, about 4 % of them, so the steps are that much
 // cheaper, and the full pass of step 3 is the cost of one full step.
 //
 // Cost: rounds x (core selection O(nonzeros + columns log columns) + the core's steps + one

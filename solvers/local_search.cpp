@@ -361,7 +361,7 @@ class PricedSearch {
   static constexpr std::int64_t kStallMoves = 50'000;  // moves without a new best end a round
   // Core pricing: full steps before the first core, then rounds of core steps each priced on
   // the full model (on rail507 the first pricing reaches 171.5 in about a third of the time
-  // the full steps take to reach 170.5; a core step costs about 3 % of a full one).
+  // the full steps take to reach 170.5; a core step visits about 4 % of the columns).
   static constexpr std::int32_t kWarmUpIterations = 100;
   static constexpr std::int32_t kFirstCoreRounds = 20;
   static constexpr std::int32_t kCoreIterations = 100;
