@@ -7,7 +7,7 @@
 #include "formulations/distance_constraints.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 #include "solvers/local_search.hpp"
 
 namespace osvp {

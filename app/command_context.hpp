@@ -4,6 +4,8 @@
 #include <atomic>
 #include <functional>
 
+#include "instances/base/deadline.hpp"
+
 namespace CLI {
 class App;
 }
@@ -29,6 +31,8 @@ void add_merge_command(CLI::App& app, CommandContext& context);
 void add_table_command(CLI::App& app, CommandContext& context);
 
 // Throws Interrupted if Ctrl-C was pressed (call before writing outputs).
-void throw_if_interrupted(const CommandContext& context);
+inline void throw_if_interrupted(const CommandContext& context) {
+  throw_if_interrupted(&context.interrupted);
+}
 
 }  // namespace osvp

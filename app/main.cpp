@@ -24,14 +24,6 @@ extern "C" void on_interrupt(int) {
 
 }  // namespace
 
-namespace osvp {
-
-void throw_if_interrupted(const CommandContext& context) {
-  if (context.interrupted.load()) throw Interrupted();
-}
-
-}  // namespace osvp
-
 int main(int argc, char** argv) {
   using namespace osvp;
   CommandContext context;

@@ -18,9 +18,9 @@ namespace {
 constexpr std::int32_t kPaperRowFilter = 20;
 
 VisibilityMethod method_flag(const std::string& name) {
-  if (name == "fast") return VisibilityMethod::kFast;
-  if (name == "reference") return VisibilityMethod::kReference;
-  throw InputError("--visibility '" + name + "' is not a method (fast, reference)");
+  if (const std::optional<VisibilityMethod> m = value_of(kVisibilityMethodNames, name)) return *m;
+  throw InputError("--visibility '" + name + "' is not a method (" +
+                   joined_names(kVisibilityMethodNames) + ")");
 }
 
 std::int32_t unseen_rows(const Instance& instance) {

@@ -137,21 +137,11 @@ Instance build_model(const Instance& raw, const FormulatedModel& f) {
 }  // namespace
 
 std::string row_filter_name(RowFilter filter) {
-  switch (filter) {
-    case RowFilter::kNone:
-      return "none";
-    case RowFilter::kPaperCompatible:
-      return "paper";
-    case RowFilter::kStated:
-      return "stated";
-  }
-  return "none";
+  return std::string(name_of(kRowFilterNames, filter));
 }
 
 std::optional<RowFilter> row_filter_from_name(const std::string& name) {
-  for (RowFilter f : {RowFilter::kNone, RowFilter::kPaperCompatible, RowFilter::kStated})
-    if (row_filter_name(f) == name) return f;
-  return std::nullopt;
+  return value_of(kRowFilterNames, name);
 }
 
 ColumnIndex nearest_candidate(const std::vector<Eigen::Vector3d>& positions,

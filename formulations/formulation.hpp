@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "instances/base/enum_names.hpp"
 #include "instances/instance.hpp"
 
 namespace osvp {
@@ -49,7 +50,11 @@ enum class RowFilter {
   kStated,           // drop rows seen by fewer than alpha columns
 };
 
-std::string row_filter_name(RowFilter filter);  // "none", "paper", "stated"
+inline constexpr EnumNames<RowFilter, 3> kRowFilterNames{{{RowFilter::kPaperCompatible, "paper"},
+                                                          {RowFilter::kStated, "stated"},
+                                                          {RowFilter::kNone, "none"}}};
+
+std::string row_filter_name(RowFilter filter);
 std::optional<RowFilter> row_filter_from_name(const std::string& name);
 
 struct FormulationOptions {

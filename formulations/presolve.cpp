@@ -6,6 +6,7 @@
 
 #include "formulations/formulation.hpp"
 #include "instances/base/number_format.hpp"
+#include "instances/conflict_graph.hpp"
 
 namespace osvp {
 namespace {
@@ -31,7 +32,7 @@ class Forcing {
         free_count_(static_cast<std::size_t>(model.num_rows()), 0),
         satisfied_(static_cast<std::size_t>(model.num_rows()), 0),
         queued_(static_cast<std::size_t>(model.num_rows()), 0) {
-    build_adjacency();
+    build_conflict_adjacency(model_, start_, adjacent_);
     for (RowIndex i : index_range<RowIndex>(model.num_rows()))
       free_count_[i] = model.matrix.row_size(i);
   }
@@ -59,24 +60,6 @@ class Forcing {
   [[nodiscard]] std::int32_t forced_by_rows() const { return forced_by_rows_; }
 
  private:
-  void build_adjacency() {
-    const auto n = static_cast<std::size_t>(model_.num_columns());
-    start_.assign(n + 1, 0);
-    for (const auto& p : model_.conflicts) {
-      ++start_[static_cast<std::size_t>(p.first.value()) + 1];
-      ++start_[static_cast<std::size_t>(p.second.value()) + 1];
-    }
-    for (std::size_t j = 0; j < n; ++j) start_[j + 1] += start_[j];
-    adjacent_.assign(static_cast<std::size_t>(start_[n]), ColumnIndex(0));
-    std::vector<std::int64_t> next(start_.begin(), start_.end() - 1);
-    for (const auto& p : model_.conflicts) {
-      adjacent_[static_cast<std::size_t>(next[static_cast<std::size_t>(p.first.value())]++)] =
-          p.second;
-      adjacent_[static_cast<std::size_t>(next[static_cast<std::size_t>(p.second.value())]++)] =
-          p.first;
-    }
-  }
-
   std::span<const ColumnIndex> neighbors(ColumnIndex j) const {
     const auto k = static_cast<std::size_t>(j.value());
     return {adjacent_.data() + start_[k], adjacent_.data() + start_[k + 1]};

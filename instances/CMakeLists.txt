@@ -1,12 +1,15 @@
 # Stage 1: from a mesh (or a benchmark file) to a set-covering instance.
 add_library(osvp_instances STATIC
   base/atomic_file.cpp
+  base/child_process.cpp
   base/output_directory.cpp
   base/error.cpp
   base/sha256.cpp
   base/text_reader.cpp
   base/version.cpp
+  conflict_graph.cpp
   instance.cpp
+  selection_check.cpp
   formats/instance_io.cpp
   formats/matrix_market.cpp
   formats/mps_lp_format.cpp

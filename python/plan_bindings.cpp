@@ -13,6 +13,7 @@
 
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"
+#include "instances/base/enum_names.hpp"
 #include "instances/base/error.hpp"
 #include "python/bindings.hpp"
 #include "python/interrupt.hpp"
@@ -20,15 +21,14 @@
 namespace osvp::python {
 namespace {
 
-template <class Enum>
-Enum choice(const std::string& flag, const std::string& value,
-            const std::vector<std::pair<std::string, Enum>>& names) {
-  std::string known;
-  for (const auto& [n, e] : names) {
-    if (n == value) return e;
-    known += (known.empty() ? "" : ", ") + n;
-  }
-  throw InputError(flag + " '" + value + "' is not one of " + known);
+// The names of beta_search_mode_name (analysis/beta_search.hpp), as a table for choice().
+constexpr EnumNames<BetaSearchMode, 2> kBetaSearchModeNames{
+    {{BetaSearchMode::kPaperGrid, "grid"}, {BetaSearchMode::kExactBreakpoints, "exact"}}};
+
+template <class Enum, std::size_t N>
+Enum choice(const std::string& flag, const std::string& value, const EnumNames<Enum, N>& names) {
+  if (const std::optional<Enum> e = value_of(names, value)) return *e;
+  throw InputError(flag + " '" + value + "' is not one of " + joined_names(names));
 }
 
 Eigen::Vector3d vector3(const std::string& flag, const py::handle& value) {
@@ -60,18 +60,13 @@ const std::map<std::string, Setter>& setters() {
       {"grid", [](PlanOptions& o, FrameArgs&, const py::handle& v) { o.grid = v.cast<int>(); }},
       {"visibility",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
-         o.visibility = choice<VisibilityMethod>(
-             "--visibility", v.cast<std::string>(),
-             {{"fast", VisibilityMethod::kFast}, {"reference", VisibilityMethod::kReference}});
+         o.visibility = choice("--visibility", v.cast<std::string>(), kVisibilityMethodNames);
        }},
       {"alpha",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) { o.alpha = v.cast<std::int32_t>(); }},
       {"filter",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
-         o.row_filter = choice<RowFilter>("--filter", v.cast<std::string>(),
-                                          {{"paper", RowFilter::kPaperCompatible},
-                                           {"stated", RowFilter::kStated},
-                                           {"none", RowFilter::kNone}});
+         o.row_filter = choice("--filter", v.cast<std::string>(), kRowFilterNames);
        }},
       {"filter_threshold",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
@@ -85,9 +80,7 @@ const std::map<std::string, Setter>& setters() {
        }},
       {"beta_search",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
-         o.beta_search = choice<BetaSearchMode>(
-             "--beta-search", v.cast<std::string>(),
-             {{"grid", BetaSearchMode::kPaperGrid}, {"exact", BetaSearchMode::kExactBreakpoints}});
+         o.beta_search = choice("--beta-search", v.cast<std::string>(), kBetaSearchModeNames);
        }},
       {"optimal_probes",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) { o.optimal_probes = v.cast<bool>(); }},
@@ -107,10 +100,7 @@ const std::map<std::string, Setter>& setters() {
        [](PlanOptions& o, FrameArgs&, const py::handle& v) { o.presolve = v.cast<bool>(); }},
       {"planner",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
-         o.planner = choice<PlannerKind>("--planner", v.cast<std::string>(),
-                                         {{"ours", PlannerKind::kOptimized},
-                                          {"random", PlannerKind::kRandom},
-                                          {"pattern", PlannerKind::kPattern}});
+         o.planner = choice("--planner", v.cast<std::string>(), kPlannerKindNames);
        }},
       {"count",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) { o.count = v.cast<std::int32_t>(); }},
@@ -118,9 +108,7 @@ const std::map<std::string, Setter>& setters() {
                      const py::handle& v) { o.pattern_file = v.cast<std::string>(); }},
       {"edge_model",
        [](PlanOptions& o, FrameArgs&, const py::handle& v) {
-         o.edge_model = choice<EdgeModel>(
-             "--edge-model", v.cast<std::string>(),
-             {{"protocol", EdgeModel::kProtocol}, {"shortest", EdgeModel::kShortest}});
+         o.edge_model = choice("--edge-model", v.cast<std::string>(), kEdgeModelNames);
        }},
       {"obstacle_radius", [](PlanOptions& o, FrameArgs&,
                              const py::handle& v) { o.obstacle_radius = v.cast<double>(); }},

@@ -17,6 +17,6 @@ add_library(osvp_solvers STATIC
   postsolve.cpp
   swap_search.cpp
   symmetry.cpp
-  child_process.cpp
+  solve_in_child.cpp
 )
 target_link_libraries(osvp_solvers PUBLIC osvp_formulations PRIVATE PkgConfig::CBC PkgConfig::IPOPT)

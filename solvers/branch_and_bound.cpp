@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "solvers/cover_state.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/independence_bound.hpp"
 #include "solvers/local_search.hpp"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "solvers/child_process.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
+#include "solvers/solve_in_child.hpp"
 
 namespace osvp {
 namespace {

@@ -11,7 +11,7 @@
 // Time limit and Ctrl-C. CBC looks at its clock only between phases and spends seconds in its
 // set-up on a large model (rail507: ~6 s before the first check), and while it runs it takes
 // over SIGINT. So with a finite limit or an interrupt flag the solve runs in a child process
-// (solvers/child_process.hpp) that is killed at the limit plus 5 % plus 30 ms, or as soon as
+// (instances/base/child_process.hpp) that is killed at the limit plus 5 % plus 30 ms, or as soon as
 // the flag is set: the caller gets "unknown" with bound 0 instead of an overrun. When CBC stops
 // itself in time, its incumbent and bound come back unchanged.
 #pragma once

@@ -5,49 +5,6 @@
 
 namespace osvp {
 
-void build_conflict_adjacency(const Instance& instance, std::vector<std::int64_t>& start,
-                              std::vector<ColumnIndex>& adjacent, std::vector<std::int32_t>* ids) {
-  const auto n = static_cast<std::size_t>(instance.num_columns());
-  start.assign(n + 1, 0);
-  for (const auto& p : instance.conflicts) {
-    ++start[static_cast<std::size_t>(p.first.value()) + 1];
-    ++start[static_cast<std::size_t>(p.second.value()) + 1];
-  }
-  for (std::size_t j = 0; j < n; ++j) start[j + 1] += start[j];
-  adjacent.assign(static_cast<std::size_t>(start[n]), ColumnIndex(0));
-  if (ids != nullptr) ids->assign(static_cast<std::size_t>(start[n]), 0);
-  std::vector<std::int64_t> next(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < instance.conflicts.size(); ++e) {
-    const auto& p = instance.conflicts[e];
-    const auto a = static_cast<std::size_t>(next[static_cast<std::size_t>(p.first.value())]++);
-    const auto b = static_cast<std::size_t>(next[static_cast<std::size_t>(p.second.value())]++);
-    adjacent[a] = p.second;
-    adjacent[b] = p.first;
-    if (ids != nullptr) (*ids)[a] = (*ids)[b] = static_cast<std::int32_t>(e);
-  }
-}
-
-std::optional<double> cost_if_feasible(const Instance& model,
-                                       std::span<const ColumnIndex> columns) {
-  ColumnVector<std::uint8_t> chosen(static_cast<std::size_t>(model.num_columns()), 0);
-  double cost = 0;
-  for (ColumnIndex j : columns) {
-    if (j.value() < 0 || j.value() >= model.num_columns() || chosen[j]) return std::nullopt;
-    chosen[j] = 1;
-    cost += model.cost[j];
-  }
-  for (ColumnIndex j : model.fixed_columns)
-    if (!chosen[j]) return std::nullopt;
-  for (const ConflictPair& p : model.conflicts)
-    if (chosen[p.first] && chosen[p.second]) return std::nullopt;
-  for (RowIndex i : index_range<RowIndex>(model.num_rows())) {
-    std::int32_t c = 0;
-    for (ColumnIndex j : model.matrix.columns_of(i)) c += chosen[j];
-    if (c < model.demand[i]) return std::nullopt;
-  }
-  return cost;
-}
-
 CoverState::CoverState(const Instance& instance)
     : instance_(&instance),
       selected_(static_cast<std::size_t>(instance.num_columns()), 0),

@@ -33,7 +33,10 @@
 #include <span>
 #include <vector>
 
+#include "instances/base/sorted_ranges.hpp"
+#include "instances/conflict_graph.hpp"
 #include "instances/instance.hpp"
+#include "instances/selection_check.hpp"
 
 namespace osvp {
 
@@ -183,38 +186,5 @@ class CoverState {
   std::int32_t num_fixed_ = 0;
   std::int32_t fixed_selected_ = 0;
 };
-
-// The cost of `columns` when they are a feasible selection of the model (every index in range and
-// listed once, fixed columns in, demands met, no conflict violated), else nullopt. The solvers'
-// own check before they trust a selection from outside (an initial solution, a heuristic's);
-// analysis/checker.hpp re-checks every reported solution independently.
-std::optional<double> cost_if_feasible(const Instance& model, std::span<const ColumnIndex> columns);
-
-// For two sorted ranges without repeats: calls only_a(x) for every x of a not in b and only_b(x)
-// for every x of b not in a, in increasing order. A swap of columns u and v changes the coverage
-// of exactly these rows of u and v (std::set_symmetric_difference does not say which side).
-template <class T, class OnlyA, class OnlyB>
-void for_each_in_one_only(std::span<const T> a, std::span<const T> b, OnlyA&& only_a,
-                          OnlyB&& only_b) {
-  std::size_t i = 0, k = 0;
-  while (i < a.size() && k < b.size()) {
-    if (a[i] < b[k]) {
-      only_a(a[i++]);
-    } else if (b[k] < a[i]) {
-      only_b(b[k++]);
-    } else {
-      ++i;
-      ++k;
-    }
-  }
-  for (; i < a.size(); ++i) only_a(a[i]);
-  for (; k < b.size(); ++k) only_b(b[k]);
-}
-
-// Conflict graph adjacency in CSR form: neighbors of j are adjacent[start[j] .. start[j+1]).
-// With `ids`, ids[k] is the index into instance.conflicts of the pair behind adjacent[k].
-void build_conflict_adjacency(const Instance& instance, std::vector<std::int64_t>& start,
-                              std::vector<ColumnIndex>& adjacent,
-                              std::vector<std::int32_t>* ids = nullptr);
 
 }  // namespace osvp

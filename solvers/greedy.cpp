@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <queue>
 
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "solvers/backend.hpp"
 #include "solvers/cover_state.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 

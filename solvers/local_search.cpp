@@ -9,7 +9,7 @@
 #include "instances/base/random.hpp"
 #include "solvers/column_core.hpp"
 #include "solvers/cover_state.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/indexed_heap.hpp"
 #include "solvers/lagrangian.hpp"

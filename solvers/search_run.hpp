@@ -17,7 +17,7 @@
 
 #include "instances/base/random.hpp"
 #include "solvers/cover_state.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 

@@ -5,28 +5,13 @@
 namespace osvp {
 
 std::string status_name(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kOptimal:
-      return "optimal";
-    case SolveStatus::kFeasible:
-      return "feasible";
-    case SolveStatus::kInfeasible:
-      return "infeasible";
-    case SolveStatus::kUnknown:
-      return "unknown";
-  }
-  return "unknown";
+  return std::string(name_of(kSolveStatusNames, status));
 }
 
 bool status_from_name(const std::string& name, SolveStatus& status) {
-  for (SolveStatus s : {SolveStatus::kOptimal, SolveStatus::kFeasible, SolveStatus::kInfeasible,
-                        SolveStatus::kUnknown}) {
-    if (status_name(s) == name) {
-      status = s;
-      return true;
-    }
-  }
-  return false;
+  const std::optional<SolveStatus> s = value_of(kSolveStatusNames, name);
+  if (s) status = *s;
+  return s.has_value();
 }
 
 void Solution::set_statistic(const std::string& key, double value) {

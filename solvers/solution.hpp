@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "instances/base/enum_names.hpp"
 #include "instances/base/strong_index.hpp"
 
 namespace osvp {
@@ -24,7 +25,13 @@ enum class SolveStatus {
   kUnknown,     // no feasible selection found and no proof of infeasibility
 };
 
-std::string status_name(SolveStatus status);  // "optimal", "feasible", "infeasible", "unknown"
+inline constexpr EnumNames<SolveStatus, 4> kSolveStatusNames{
+    {{SolveStatus::kOptimal, "optimal"},
+     {SolveStatus::kFeasible, "feasible"},
+     {SolveStatus::kInfeasible, "infeasible"},
+     {SolveStatus::kUnknown, "unknown"}}};
+
+std::string status_name(SolveStatus status);
 bool status_from_name(const std::string& name, SolveStatus& status);
 inline bool has_solution(SolveStatus s) {
   return s == SolveStatus::kOptimal || s == SolveStatus::kFeasible;

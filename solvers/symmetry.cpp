@@ -4,7 +4,7 @@
 #include <numeric>
 #include <tuple>
 
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 namespace {

@@ -1,6 +1,9 @@
 # The test suite: GoogleTest, one executable, every test registered with ctest.
 add_executable(osvp_tests
   test_support.cpp
+  child_process_test.cpp
+  conflict_graph_test.cpp
+  enum_names_test.cpp
   checker_test.cpp
   data_root_test.cpp
   cli_test.cpp

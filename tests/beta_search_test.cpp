@@ -12,7 +12,7 @@
 #include "instances/base/random.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 #include "tests/test_support.hpp"

@@ -23,10 +23,10 @@
 #include "analysis/checker.hpp"
 #include "analysis/plan/planner.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/backend.hpp"
-#include "solvers/child_process.hpp"
-#include "solvers/deadline.hpp"
+#include "solvers/solve_in_child.hpp"
 #include "tests/synthetic_view_planning.hpp"
 #include "tests/test_support.hpp"
 

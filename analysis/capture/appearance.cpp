@@ -10,14 +10,6 @@
 namespace osvp {
 namespace {
 
-constexpr std::array<std::pair<AppearanceChoice, std::string_view>, 5> kChoiceNames{{
-    {AppearanceChoice::kAuto, "auto"},
-    {AppearanceChoice::kVertexColors, "vertex-colors"},
-    {AppearanceChoice::kTexture, "texture"},
-    {AppearanceChoice::kProcedural, "procedural"},
-    {AppearanceChoice::kUniform, "uniform"},
-}};
-
 double fade(double t) {
   return t * t * t * (t * (t * 6 - 15) + 10);
 }
@@ -39,29 +31,15 @@ std::uint8_t wrap(std::int64_t i) {
 }  // namespace
 
 std::string_view appearance_name(Appearance appearance) {
-  switch (appearance) {
-    case Appearance::kVertexColors:
-      return "vertex-colors";
-    case Appearance::kTexture:
-      return "texture";
-    case Appearance::kProcedural:
-      return "procedural";
-    case Appearance::kUniform:
-      return "uniform";
-  }
-  return "?";
+  return name_of(kAppearanceNames, appearance);
 }
 
 std::string_view appearance_choice_name(AppearanceChoice choice) {
-  for (const auto& [c, name] : kChoiceNames)
-    if (c == choice) return name;
-  return "?";
+  return name_of(kAppearanceChoiceNames, choice);
 }
 
 std::optional<AppearanceChoice> parse_appearance_choice(std::string_view name) {
-  for (const auto& [c, n] : kChoiceNames)
-    if (n == name) return c;
-  return std::nullopt;
+  return value_of(kAppearanceChoiceNames, name);
 }
 
 Appearance resolve_appearance(const TriangleMesh& mesh, AppearanceChoice choice) {

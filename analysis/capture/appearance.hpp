@@ -31,12 +31,27 @@
 #include <string_view>
 #include <vector>
 
+#include "instances/base/enum_names.hpp"
 #include "instances/mesh/triangle_mesh.hpp"
 
 namespace osvp {
 
 enum class Appearance { kVertexColors, kTexture, kProcedural, kUniform };
 enum class AppearanceChoice { kAuto, kVertexColors, kTexture, kProcedural, kUniform };
+
+inline constexpr EnumNames<Appearance, 4> kAppearanceNames{{
+    {Appearance::kVertexColors, "vertex-colors"},
+    {Appearance::kTexture, "texture"},
+    {Appearance::kProcedural, "procedural"},
+    {Appearance::kUniform, "uniform"},
+}};
+inline constexpr EnumNames<AppearanceChoice, 5> kAppearanceChoiceNames{{
+    {AppearanceChoice::kAuto, "auto"},
+    {AppearanceChoice::kVertexColors, "vertex-colors"},
+    {AppearanceChoice::kTexture, "texture"},
+    {AppearanceChoice::kProcedural, "procedural"},
+    {AppearanceChoice::kUniform, "uniform"},
+}};
 
 // "vertex-colors", "texture", "procedural", "uniform" (and "auto" for the choice).
 std::string_view appearance_name(Appearance appearance);

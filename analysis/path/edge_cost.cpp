@@ -105,7 +105,7 @@ EdgeRoute shortest_route(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 }  // namespace
 
 const char* edge_model_name(EdgeModel model) {
-  return model == EdgeModel::kProtocol ? "protocol" : "shortest";
+  return name_of(kEdgeModelNames, model).data();  // the table holds string literals
 }
 
 void validate_geometry(const PathGeometry& g) {

@@ -46,12 +46,16 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include "instances/base/enum_names.hpp"
 
 namespace osvp {
 
 enum class EdgeModel { kProtocol, kShortest };
 
-const char* edge_model_name(EdgeModel model);  // "protocol" or "shortest"
+inline constexpr EnumNames<EdgeModel, 2> kEdgeModelNames{
+    {{EdgeModel::kProtocol, "protocol"}, {EdgeModel::kShortest, "shortest"}}};
+
+const char* edge_model_name(EdgeModel model);
 
 struct PathGeometry {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();

@@ -6,9 +6,9 @@
 #include "analysis/path/path_branch_and_bound.hpp"
 #include "analysis/path/path_dynamic_programming.hpp"
 #include "analysis/path/path_heuristic.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
-#include "solvers/deadline.hpp"
 
 namespace osvp {
 namespace {
@@ -110,17 +110,7 @@ OpenPath solve_by_heuristic(const PathCosts& costs, std::int32_t start, const Pa
 }  // namespace
 
 const char* path_method_name(PathMethod method) {
-  switch (method) {
-    case PathMethod::kAuto:
-      return "auto";
-    case PathMethod::kDynamicProgramming:
-      return "dynamic programming";
-    case PathMethod::kBranchAndBound:
-      return "branch-and-bound";
-    case PathMethod::kHeuristic:
-      return "heuristic";
-  }
-  return "?";
+  return name_of(kPathMethodNames, method).data();  // the table holds string literals
 }
 
 OpenPath shortest_open_path(const std::vector<Eigen::Vector3d>& points, std::int32_t start,

@@ -26,10 +26,18 @@
 
 #include "analysis/path/edge_cost.hpp"
 #include "analysis/path/path_costs.hpp"
+#include "instances/base/enum_names.hpp"
 
 namespace osvp {
 
 enum class PathMethod { kAuto, kDynamicProgramming, kBranchAndBound, kHeuristic };
+
+inline constexpr EnumNames<PathMethod, 4> kPathMethodNames{{
+    {PathMethod::kAuto, "auto"},
+    {PathMethod::kDynamicProgramming, "dynamic programming"},
+    {PathMethod::kBranchAndBound, "branch-and-bound"},
+    {PathMethod::kHeuristic, "heuristic"},
+}};
 
 struct PathOptions {
   double time_limit_seconds = 1.0;

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "analysis/path/path_costs.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 

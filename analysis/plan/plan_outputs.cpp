@@ -60,7 +60,7 @@ nlohmann::ordered_json parameters_json(const PlanOptions& o) {
   p["time_limit_s"] = o.time_limit_seconds;
   p["total_time_limit_s"] = number_or_null(o.total_time_limit_seconds);
   p["presolve"] = o.presolve;
-  p["edge_model"] = o.edge_model == EdgeModel::kProtocol ? "protocol" : "shortest";
+  p["edge_model"] = edge_model_name(o.edge_model);
   p["obstacle_radius"] = o.obstacle_radius;
   p["waypoint_step"] = o.waypoint_step;
   p["path_time_limit_s"] = o.path_time_limit_seconds;

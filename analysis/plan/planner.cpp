@@ -7,12 +7,12 @@
 #include "analysis/checked_solve.hpp"
 #include "analysis/checker.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/base/random.hpp"
 #include "instances/views/view_space.hpp"
 #include "solvers/backend.hpp"
-#include "solvers/deadline.hpp"
 
 namespace osvp {
 namespace {
@@ -32,10 +32,6 @@ class StageTimer {
   std::vector<StageTime>& times_;
   std::chrono::steady_clock::time_point last_;
 };
-
-void check_interrupt(const std::atomic<bool>* interrupt) {
-  if (interrupt != nullptr && interrupt->load()) throw Interrupted();
-}
 
 void check_options(const PlanOptions& o) {
   if (o.alpha < 1) throw InputError("--alpha must be at least 1");
@@ -84,15 +80,7 @@ std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, s
 }  // namespace
 
 std::string planner_kind_name(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::kOptimized:
-      return "ours";
-    case PlannerKind::kRandom:
-      return "random";
-    case PlannerKind::kPattern:
-      return "pattern";
-  }
-  return "?";
+  return std::string(name_of(kPlannerKindNames, kind));
 }
 
 Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front,
@@ -140,7 +128,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
   plan.built = build_visibility_instance(build);
   for (const auto& t : plan.built.times) plan.times.push_back(t);
   timer.restart();
-  check_interrupt(interrupt);
+  throw_if_interrupted(interrupt);
   const Instance& raw = plan.built.instance;
   plan.start_candidate = nearest_candidate(raw.view_positions, options.initial_view).value();
 
@@ -178,7 +166,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.search = search_beta(raw, f, *backend, so, bs);
       timer.done("beta search and solve");
       if (!plan.search->found) {
-        check_interrupt(interrupt);
+        throw_if_interrupted(interrupt);
         throw InputError("no feasible plan: alpha " + std::to_string(options.alpha) +
                          " cannot be met even without distance constraints (" +
                          (plan.search->decided ? std::string("proved") : plan.search->note) + ")");
@@ -187,7 +175,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.solution = plan.search->solution;
       plan.beta = plan.search->beta;
     }
-    check_interrupt(interrupt);
+    throw_if_interrupted(interrupt);
     // A filter that keeps no voxel leaves nothing to plan for: the "plan" would be the start view
     // alone, optimal for an empty model, which is never what was asked.
     if (plan.model->model.num_rows() == 0)
@@ -238,7 +226,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
   po.seed = options.seed;
   po.interrupt = interrupt;
   plan.path = shortest_open_path(points, start_index, geometry, po);
-  check_interrupt(interrupt);
+  throw_if_interrupted(interrupt);
   plan.waypoints = path_waypoints(points, plan.path.order, geometry, options.waypoint_step);
   timer.done("path");
   for (std::size_t k = 0; k < plan.path.order.size(); ++k) {

@@ -25,6 +25,7 @@
 #include "analysis/path/open_path.hpp"
 #include "analysis/plan/robot_frame.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/enum_names.hpp"
 #include "instances/views/camera.hpp"
 #include "instances/visibility/instance_builder.hpp"
 #include "solvers/solution.hpp"
@@ -32,6 +33,10 @@
 namespace osvp {
 
 enum class PlannerKind { kOptimized, kRandom, kPattern };
+
+inline constexpr EnumNames<PlannerKind, 3> kPlannerKindNames{{{PlannerKind::kOptimized, "ours"},
+                                                              {PlannerKind::kRandom, "random"},
+                                                              {PlannerKind::kPattern, "pattern"}}};
 
 // The default initial camera position: view radius 3, 30 degrees elevation, azimuth 0.
 inline const Eigen::Vector3d kDefaultInitialView(2.598076211353316, 0.0, 1.5);

@@ -5,17 +5,10 @@
 #include "analysis/evaluation/plan_scene.hpp"
 #include "instances/mesh/degradation.hpp"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -24,23 +17,20 @@
 #include "analysis/beta_search.hpp"
 #include "analysis/checked_solve.hpp"
 #include "analysis/checker.hpp"
+#include "instances/base/byte_message.hpp"
+#include "instances/base/child_process.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "instances/visibility/instance_builder.hpp"
 #include "solvers/backend.hpp"
-#include "solvers/child_process.hpp"
-#include "solvers/deadline.hpp"
 
 namespace osvp {
 namespace {
 
 // Longest wait between two looks at the interrupt flag while run processes work.
 constexpr int kPollMilliseconds = 5;
-
-void throw_if_interrupted(const std::atomic<bool>* interrupt) {
-  if (interrupt != nullptr && interrupt->load()) throw Interrupted();
-}
 
 // The pattern file of a pattern baseline: a file, a folder of N.txt (the paper's hemisphere
 // patterns), or "" for the Tammes pattern of `count` views.
@@ -341,23 +331,11 @@ RunDigest decode_digest(const std::string& bytes) {
   return d;
 }
 
-// A run process: the pid (also its process group), the read end of its pipe, what it sent.
+// A run process and the run it works on.
 struct RunProcess {
-  pid_t pid = -1;
-  int fd = -1;
+  ChildProcess child;
   std::size_t k = 0;
-  std::string bytes;
 };
-
-// Kills a run process and whatever it started (its CBC or Ipopt child), and reaps it.
-void kill_run_process(const RunProcess& p) {
-  ::kill(-p.pid, SIGKILL);
-  ::kill(p.pid, SIGKILL);
-  ::close(p.fd);
-  int status = 0;
-  while (::waitpid(p.pid, &status, 0) < 0 && errno == EINTR) {
-  }
-}
 
 // Which runs are taken and done; runs them in this process (jobs 1) or in `jobs` run
 // processes at once. Single-threaded: the run processes are forked from this thread only.
@@ -386,23 +364,20 @@ class StudyScheduler {
     }
   }
 
+  // A run process still active when this throws (interrupt, a failed run) is killed with what
+  // it started itself (its process group: a CBC or Ipopt child) by ChildProcess's destructor.
   void run_in_processes(int jobs) {
     std::vector<RunProcess> active;
-    try {
-      while (true) {
-        throw_if_interrupted(options_.interrupt);
-        while (static_cast<int>(active.size()) < jobs) {
-          const std::optional<std::size_t> next = next_ready();
-          if (!next) break;
-          taken_[*next] = true;
-          active.push_back(start_run_process(*next));
-        }
-        if (active.empty()) break;
-        wait_for_run_processes(active);
+    while (true) {
+      throw_if_interrupted(options_.interrupt);
+      while (static_cast<int>(active.size()) < jobs) {
+        const std::optional<std::size_t> next = next_ready();
+        if (!next) break;
+        taken_[*next] = true;
+        active.push_back(start_run_process(*next));
       }
-    } catch (...) {
-      for (const RunProcess& p : active) kill_run_process(p);
-      throw;
+      if (active.empty()) break;
+      wait_for_run_processes(active);
     }
     if (finished_ != static_cast<std::int64_t>(runs_.size()))
       throw std::logic_error("study: runs left that can never start");
@@ -431,86 +406,51 @@ class StudyScheduler {
   }
 
   // Forks the process of run k. The child is in its own process group, so that killing the
-  // group also stops a CBC or Ipopt child of its own; it sends its digest (or its internal
-  // error) and ends with _exit (no atexit handlers or buffered output of the parent twice).
+  // group also stops a CBC or Ipopt child of its own; it sends its digest, or its internal error
+  // (Interrupted ends it with kChildInterrupted, and the parent sees its own flag).
   RunProcess start_run_process(std::size_t k) {
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0)
-      throw std::runtime_error(std::string("study: cannot create a pipe: ") + std::strerror(errno));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      ::close(fds[0]);
-      ::close(fds[1]);
-      throw std::runtime_error(std::string("study: cannot start a run process: ") +
-                               std::strerror(errno));
-    }
-    if (pid == 0) {
-      ::close(fds[0]);
-      ::setpgid(0, 0);
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      int code = 0;
-      std::string message;
+    const auto work = [this, k] {
       try {
-        message = encode_digest(digest_of(run(k)));
+        return encode_digest(digest_of(run(k)));
       } catch (const Interrupted&) {
-        code = 130;
+        throw;
       } catch (const std::exception& e) {
-        message = encode_error(e.what());
+        return encode_error(e.what());
       } catch (...) {
-        message = encode_error("unknown exception");
+        return encode_error("unknown exception");
       }
-      if (code == 0 && !write_all(fds[1], message)) code = 2;
-      std::fflush(stdout);
-      std::fflush(stderr);
-      ::_exit(code);
+    };
+    try {
+      return RunProcess{ChildProcess(work, ChildProcess::Group::kOwn), k};
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("study: ") + e.what());
     }
-    ::setpgid(pid, pid);  // also here: the group exists before any kill of it
-    ::close(fds[1]);
-    return RunProcess{pid, fds[0], k, {}};
   }
 
   // Waits up to a few milliseconds for output of the run processes; finishes those that ended.
   void wait_for_run_processes(std::vector<RunProcess>& active) {
-    std::vector<pollfd> polls;
-    for (const RunProcess& p : active) polls.push_back(pollfd{p.fd, POLLIN, 0});
-    if (::poll(polls.data(), polls.size(), kPollMilliseconds) <= 0) return;  // or EINTR
-    for (std::size_t a = 0; a < active.size();) {
-      if (polls[a].revents == 0) {
-        ++a;
-        continue;
-      }
-      RunProcess& p = active[a];
-      char buffer[1 << 16];
-      const ssize_t n = ::read(p.fd, buffer, sizeof buffer);
-      if (n > 0 || (n < 0 && errno == EINTR)) {
-        if (n > 0) p.bytes.append(buffer, static_cast<std::size_t>(n));
-        ++a;
-        continue;
-      }
-      const RunProcess ended = p;
-      active.erase(active.begin() + static_cast<std::ptrdiff_t>(a));
-      polls.erase(polls.begin() + static_cast<std::ptrdiff_t>(a));
-      finish_run_process(ended);
+    std::vector<const ChildProcess*> children;
+    for (const RunProcess& p : active) children.push_back(&p.child);
+    const std::vector<bool> ready = wait_readable(children, kPollMilliseconds);
+    std::vector<RunProcess> running;
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      if (ready[a] && !active[a].child.read_some())
+        finish_run_process(active[a]);
+      else
+        running.push_back(std::move(active[a]));
     }
+    active = std::move(running);
   }
 
-  void finish_run_process(const RunProcess& p) {
-    ::close(p.fd);
-    int status = 0;
-    while (::waitpid(p.pid, &status, 0) < 0 && errno == EINTR) {
-    }
+  void finish_run_process(RunProcess& p) {
+    const std::string bytes = p.child.bytes();
+    const int status = p.child.wait();
     throw_if_interrupted(options_.interrupt);
     const std::string what = "study run " + std::to_string(runs_[p.k].index) + ": ";
-    if (WIFSIGNALED(status))
-      throw std::runtime_error(what + "the run process was killed by signal " +
-                               std::to_string(WTERMSIG(status)));
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw std::runtime_error(what + "the run process exited with code " +
-                               std::to_string(WEXITSTATUS(status)));
+      throw std::runtime_error(what + describe_child_exit(status, "the run process"));
     try {
-      finish(p.k, decode_digest(p.bytes));
+      finish(p.k, decode_digest(bytes));
     } catch (const std::runtime_error& e) {
       throw std::runtime_error(what + e.what());
     }

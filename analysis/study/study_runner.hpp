@@ -6,7 +6,7 @@
 // for the time columns (and results a time limit decided).
 //
 // Why processes, not threads: CBC and Ipopt run in a child process of their own to honour a
-// hard time limit (solvers/child_process.hpp), and a fork from a multi-threaded process copies
+// hard time limit (instances/base/child_process.hpp), and a fork from a multi-threaded process copies
 // whatever lock another thread held at that moment (the allocator's, a stdio stream's) into a
 // child that can then never take it: measured, a parallel study with CBC hung in the
 // AddressSanitizer build, its CBC child waiting forever on the allocator lock of the other

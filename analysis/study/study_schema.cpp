@@ -232,9 +232,8 @@ const std::vector<StudyColumn>& study_columns() {
       {"instance_demands", R::kParameter,
        "instances: alpha (every row demands alpha) or file (the file's demands)",
        [](const RunOutcome& o) {
-         return is_mesh(o)                                            ? std::string()
-                : o.spec->instance_demands == InstanceDemands::kAlpha ? "alpha"
-                                                                      : "file";
+         return is_mesh(o) ? std::string()
+                           : std::string(name_of(kInstanceDemandsNames, o.spec->instance_demands));
        }},
       {"initial_view", R::kParameter,
        "initial camera position x y z, object units (start view: nearest candidate)",
@@ -254,8 +253,7 @@ const std::vector<StudyColumn>& study_columns() {
        [](const RunOutcome& o) { return boolean(o.spec->plan.optimal_probes); }},
       {"edge_model", R::kParameter, "path edge model: protocol or shortest",
        [](const RunOutcome& o) {
-         return mesh_parameter(
-             o, o.spec->plan.edge_model == EdgeModel::kProtocol ? "protocol" : "shortest");
+         return mesh_parameter(o, edge_model_name(o.spec->plan.edge_model));
        }},
       {"obstacle_radius", R::kParameter, "obstacle sphere of the path, object units",
        [](const RunOutcome& o) { return mesh_parameter(o, number(o.spec->plan.obstacle_radius)); }},

@@ -18,19 +18,11 @@
 namespace osvp {
 
 std::string object_kind_name(ObjectKind kind) {
-  return kind == ObjectKind::kMesh ? "mesh" : "instance";
+  return std::string(name_of(kObjectKindNames, kind));
 }
 
 std::string beta_mode_name(BetaMode mode) {
-  switch (mode) {
-    case BetaMode::kGrid:
-      return "grid";
-    case BetaMode::kExact:
-      return "exact";
-    case BetaMode::kNone:
-      return "none";
-  }
-  return "?";
+  return std::string(name_of(kBetaModeNames, mode));
 }
 
 const std::vector<std::string>& study_keys() {
@@ -70,7 +62,7 @@ const std::vector<std::string>& study_keys() {
 }
 
 std::string image_metrics_name(ImageMetrics metrics) {
-  return metrics == ImageMetrics::kNone ? "none" : "radiance-field";
+  return std::string(name_of(kImageMetricsNames, metrics));
 }
 
 std::string study_flag_name(const std::string& key) {
@@ -259,15 +251,11 @@ class SpecReader {
     if (!v.is_boolean()) fail(key, "must be true or false");
     return v.get<bool>();
   }
-  template <class T>
+  template <class T, std::size_t N>
   [[nodiscard]] T choice(const std::string& key, const std::string& name,
-                         const std::vector<std::pair<std::string, T>>& options) const {
-    std::string known;
-    for (const auto& [n, value] : options) {
-      if (n == name) return value;
-      known += (known.empty() ? "" : ", ") + n;
-    }
-    fail(key, "'" + name + "' is not one of " + known, name);
+                         const EnumNames<T, N>& table) const {
+    if (const std::optional<T> value = value_of(table, name)) return *value;
+    fail(key, "'" + name + "' is not one of " + joined_names(table), name);
   }
 
  private:
@@ -340,9 +328,7 @@ void read_axes(const SpecReader& r, StudySpec& spec) {
   if (r.has("beta_modes")) {
     spec.beta_modes.clear();
     for (const auto& m : r.strings("beta_modes"))
-      spec.beta_modes.push_back(r.choice<BetaMode>(
-          "beta_modes", m,
-          {{"grid", BetaMode::kGrid}, {"exact", BetaMode::kExact}, {"none", BetaMode::kNone}}));
+      spec.beta_modes.push_back(r.choice("beta_modes", m, kBetaModeNames));
   }
   if (r.has("solvers")) {
     spec.solvers = r.strings("solvers");
@@ -357,10 +343,7 @@ void read_axes(const SpecReader& r, StudySpec& spec) {
   if (r.has("planners")) {
     spec.planners.clear();
     for (const auto& p : r.strings("planners"))
-      spec.planners.push_back(r.choice<PlannerKind>("planners", p,
-                                                    {{"ours", PlannerKind::kOptimized},
-                                                     {"random", PlannerKind::kRandom},
-                                                     {"pattern", PlannerKind::kPattern}}));
+      spec.planners.push_back(r.choice("planners", p, kPlannerKindNames));
   }
   if (r.has("seeds")) {
     spec.seeds.clear();
@@ -411,9 +394,7 @@ void read_axes(const SpecReader& r, StudySpec& spec) {
 
 void read_image_metrics(const SpecReader& r, StudySpec& spec) {
   if (r.has("image_metrics"))
-    spec.image_metrics = r.choice<ImageMetrics>(
-        "image_metrics", r.string("image_metrics"),
-        {{"none", ImageMetrics::kNone}, {"radiance-field", ImageMetrics::kRadianceField}});
+    spec.image_metrics = r.choice("image_metrics", r.string("image_metrics"), kImageMetricsNames);
   EvaluationSettings& e = spec.image_evaluation;
   const auto bounded = [&](const char* key, std::int64_t lo, std::int64_t hi, int& value) {
     if (!r.has(key)) return;
@@ -457,17 +438,11 @@ void read_parameters(const SpecReader& r, StudySpec& spec) {
   if (r.has("view_radius")) o.view_radius = r.positive("view_radius");
   if (r.has("object_radius")) o.object_radius_m = r.positive("object_radius");
   if (r.has("visibility"))
-    o.visibility = r.choice<VisibilityMethod>(
-        "visibility", r.string("visibility"),
-        {{"fast", VisibilityMethod::kFast}, {"reference", VisibilityMethod::kReference}});
-  const std::vector<std::pair<std::string, RowFilter>> filters = {
-      {"paper", RowFilter::kPaperCompatible},
-      {"stated", RowFilter::kStated},
-      {"none", RowFilter::kNone}};
-  if (r.has("filter")) o.row_filter = r.choice<RowFilter>("filter", r.string("filter"), filters);
+    o.visibility = r.choice("visibility", r.string("visibility"), kVisibilityMethodNames);
+  if (r.has("filter")) o.row_filter = r.choice("filter", r.string("filter"), kRowFilterNames);
   if (r.has("instance_filter"))
     spec.instance_filter =
-        r.choice<RowFilter>("instance_filter", r.string("instance_filter"), filters);
+        r.choice("instance_filter", r.string("instance_filter"), kRowFilterNames);
   if (r.has("filter_threshold")) {
     const std::int64_t t = r.integer("filter_threshold");
     if (t < 0 || t > 1000000) r.fail("filter_threshold", "must be >= 0");
@@ -487,9 +462,7 @@ void read_parameters(const SpecReader& r, StudySpec& spec) {
   if (r.has("evaluate")) spec.evaluate = r.boolean("evaluate");
   read_image_metrics(r, spec);
   if (r.has("edge_model"))
-    o.edge_model = r.choice<EdgeModel>(
-        "edge_model", r.string("edge_model"),
-        {{"protocol", EdgeModel::kProtocol}, {"shortest", EdgeModel::kShortest}});
+    o.edge_model = r.choice("edge_model", r.string("edge_model"), kEdgeModelNames);
   if (r.has("obstacle_radius")) o.obstacle_radius = r.positive("obstacle_radius");
   if (!(o.obstacle_radius < o.view_radius))
     r.fail(r.has("obstacle_radius") ? "obstacle_radius" : "view_radius",
@@ -501,9 +474,8 @@ void read_parameters(const SpecReader& r, StudySpec& spec) {
       r.fail("pattern", "'" + spec.pattern.written + "': no such file");
   }
   if (r.has("instance_demands"))
-    spec.instance_demands = r.choice<InstanceDemands>(
-        "instance_demands", r.string("instance_demands"),
-        {{"alpha", InstanceDemands::kAlpha}, {"file", InstanceDemands::kFile}});
+    spec.instance_demands =
+        r.choice("instance_demands", r.string("instance_demands"), kInstanceDemandsNames);
 }
 
 }  // namespace
@@ -571,11 +543,11 @@ nlohmann::ordered_json study_spec_to_json(const StudySpec& spec) {
   j["initial_view"] = {o.initial_view.x(), o.initial_view.y(), o.initial_view.z()};
   j["presolve"] = o.presolve;
   j["optimal_probes"] = o.optimal_probes;
-  j["edge_model"] = o.edge_model == EdgeModel::kProtocol ? "protocol" : "shortest";
+  j["edge_model"] = edge_model_name(o.edge_model);
   j["obstacle_radius"] = o.obstacle_radius;
   j["pattern"] = spec.pattern.written;
   j["instance_filter"] = row_filter_name(spec.instance_filter);
-  j["instance_demands"] = spec.instance_demands == InstanceDemands::kAlpha ? "alpha" : "file";
+  j["instance_demands"] = name_of(kInstanceDemandsNames, spec.instance_demands);
   return j;
 }
 

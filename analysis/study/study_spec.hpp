@@ -37,21 +37,28 @@
 #include "analysis/evaluation/reconstruction_evaluation.hpp"
 #include "analysis/plan/planner.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/enum_names.hpp"
 
 namespace osvp {
 
 enum class ObjectKind { kMesh, kInstance };
+inline constexpr EnumNames<ObjectKind, 2> kObjectKindNames{
+    {{ObjectKind::kMesh, "mesh"}, {ObjectKind::kInstance, "instance"}}};
 
 // Image metrics of mesh plans (opt-in, `--evaluate radiance-field`): none, or the PSNR and SSIM
 // of a radiance field trained on the plan's views of the true mesh
 // (analysis/evaluation/reconstruction_evaluation.hpp), with the run's seed.
 enum class ImageMetrics { kNone, kRadianceField };
-std::string image_metrics_name(ImageMetrics metrics);  // "none", "radiance-field"
-std::string object_kind_name(ObjectKind kind);         // "mesh", "instance"
+inline constexpr EnumNames<ImageMetrics, 2> kImageMetricsNames{
+    {{ImageMetrics::kNone, "none"}, {ImageMetrics::kRadianceField, "radiance-field"}}};
+std::string image_metrics_name(ImageMetrics metrics);
+std::string object_kind_name(ObjectKind kind);
 
 // Beta for a run: searched on the paper's grid, searched on the exact breakpoints, or none (0).
 enum class BetaMode { kGrid, kExact, kNone };
-std::string beta_mode_name(BetaMode mode);  // "grid", "exact", "none"
+inline constexpr EnumNames<BetaMode, 3> kBetaModeNames{
+    {{BetaMode::kGrid, "grid"}, {BetaMode::kExact, "exact"}, {BetaMode::kNone, "none"}}};
+std::string beta_mode_name(BetaMode mode);
 
 struct StudyObject {
   std::string name;  // as written in the study (the CSV's object column)
@@ -71,6 +78,8 @@ struct StudyPath {
 
 // How instance objects use the alpha axis: every row demands alpha, or the file's own demands.
 enum class InstanceDemands { kAlpha, kFile };
+inline constexpr EnumNames<InstanceDemands, 2> kInstanceDemandsNames{
+    {{InstanceDemands::kAlpha, "alpha"}, {InstanceDemands::kFile, "file"}}};
 
 struct StudySpec {
   std::vector<StudyObject> objects;

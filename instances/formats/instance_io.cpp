@@ -14,20 +14,6 @@
 namespace osvp {
 namespace {
 
-struct FormatName {
-  InstanceFormat format;
-  const char* name;
-};
-constexpr FormatName kFormatNames[] = {
-    {InstanceFormat::kNative, "native"},
-    {InstanceFormat::kOrlibRows, "orlib"},
-    {InstanceFormat::kOrlibRail, "rail"},
-    {InstanceFormat::kSteiner, "steiner"},
-    {InstanceFormat::kMatrixMarket, "mtx"},
-    {InstanceFormat::kMps, "mps"},
-    {InstanceFormat::kLp, "lp"},
-};
-
 bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }
@@ -35,21 +21,15 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }  // namespace
 
 std::optional<InstanceFormat> instance_format_from_name(const std::string& name) {
-  for (const auto& f : kFormatNames)
-    if (name == f.name) return f.format;
-  return std::nullopt;
+  return value_of(kInstanceFormatNames, name);
 }
 
 std::string instance_format_name(InstanceFormat format) {
-  for (const auto& f : kFormatNames)
-    if (format == f.format) return f.name;
-  return "unknown";
+  return std::string(name_of(kInstanceFormatNames, format));
 }
 
 std::vector<std::string> instance_format_names() {
-  std::vector<std::string> names;
-  for (const auto& f : kFormatNames) names.emplace_back(f.name);
-  return names;
+  return names_of(kInstanceFormatNames);
 }
 
 InstanceFormat detect_input_format(const std::string& path, std::string_view content) {

@@ -6,11 +6,22 @@
 #include <string_view>
 #include <vector>
 
+#include "instances/base/enum_names.hpp"
 #include "instances/instance.hpp"
 
 namespace osvp {
 
 enum class InstanceFormat { kNative, kOrlibRows, kOrlibRail, kSteiner, kMatrixMarket, kMps, kLp };
+
+inline constexpr EnumNames<InstanceFormat, 7> kInstanceFormatNames{{
+    {InstanceFormat::kNative, "native"},
+    {InstanceFormat::kOrlibRows, "orlib"},
+    {InstanceFormat::kOrlibRail, "rail"},
+    {InstanceFormat::kSteiner, "steiner"},
+    {InstanceFormat::kMatrixMarket, "mtx"},
+    {InstanceFormat::kMps, "mps"},
+    {InstanceFormat::kLp, "lp"},
+}};
 
 // Names accepted by --format: native, orlib, rail, steiner, mtx, mps, lp.
 std::optional<InstanceFormat> instance_format_from_name(const std::string& name);

@@ -145,7 +145,7 @@ ViewSpace make_view_space(const std::string& spec, double radius, const TammesOp
 }
 
 std::string visibility_method_name(VisibilityMethod method) {
-  return method == VisibilityMethod::kFast ? "fast" : "reference";
+  return std::string(name_of(kVisibilityMethodNames, method));
 }
 
 BuiltInstance build_visibility_instance(const InstanceBuildOptions& options) {
@@ -158,16 +158,16 @@ BuiltInstance build_visibility_instance(const InstanceBuildOptions& options) {
   for (auto& v : raw.vertices) v = options.mesh_rotation * v;
   const std::string digest = sha256.empty() ? "" : "sha256:" + sha256;
   clock.done("load mesh");
-  throw_if_interrupted(options.visibility);
+  throw_if_interrupted(options.visibility.interrupt);
   out.mesh = normalize_mesh(raw);
   clock.done("normalize");
   out.voxels = voxelize_surface(out.mesh.mesh, grid_resolution(options.grid));
   clock.done("voxelize");
-  throw_if_interrupted(options.visibility);
+  throw_if_interrupted(options.visibility.interrupt);
   out.views = make_view_space(options.views, options.view_radius, options.tammes);
   const std::vector<CameraPose> poses = view_poses(out.views);
   clock.done("view space");
-  throw_if_interrupted(options.visibility);
+  throw_if_interrupted(options.visibility.interrupt);
   // Every voxel centre lies within view_radius + sqrt(3) of every camera (the grid is [-1, 1]^3),
   // so a longer ray sees nothing more; clamping keeps float ray ends finite for any range
   // (1e30 squared overflowed and saw nothing).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "instances/base/enum_names.hpp"
 #include "instances/instance.hpp"
 #include "instances/mesh/normalization.hpp"
 #include "instances/views/view_space.hpp"
@@ -17,6 +18,9 @@
 namespace osvp {
 
 enum class VisibilityMethod { kFast, kReference };
+
+inline constexpr EnumNames<VisibilityMethod, 2> kVisibilityMethodNames{
+    {{VisibilityMethod::kFast, "fast"}, {VisibilityMethod::kReference, "reference"}}};
 
 struct InstanceBuildOptions {
   std::string mesh;  // a mesh file, or builtin:NAME

@@ -314,7 +314,7 @@ Visibility compute_visibility_fast(const SurfaceVoxels& voxels,
     std::vector<char> mark(voxels.keys.size(), 0);
     for (std::size_t v = next++; v < views.size(); v = next++) {
       try {
-        throw_if_interrupted(options);
+        throw_if_interrupted(options.interrupt);
         out.seen_by_view[v] =
             visible_from(caster, grid, voxel_of_cell, voxels, views[v], options, mark);
       } catch (...) {

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "instances/base/error.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/views/camera.hpp"
 #include "instances/voxels/surface_voxels.hpp"
 
@@ -28,11 +28,6 @@ struct VisibilityOptions {
   // Ctrl-C: looked at before every view; when set, the computation throws Interrupted.
   const std::atomic<bool>* interrupt = nullptr;
 };
-
-// Throws Interrupted when the flag of `options` is set.
-inline void throw_if_interrupted(const VisibilityOptions& options) {
-  if (options.interrupt != nullptr && options.interrupt->load()) throw Interrupted();
-}
 
 using Float3 = std::array<float, 3>;
 

@@ -43,7 +43,7 @@ Visibility compute_visibility_reference(const SurfaceVoxels& voxels,
   Visibility out;
   out.seen_by_view.reserve(views.size());
   for (const auto& pose : views) {
-    throw_if_interrupted(options);
+    throw_if_interrupted(options.interrupt);
     out.seen_by_view.push_back(visible_from(tree, voxels, pose, options));
   }
   return out;

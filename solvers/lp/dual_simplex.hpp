@@ -32,7 +32,7 @@
 #include <span>
 #include <vector>
 
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 

@@ -10,9 +10,10 @@
 #include <cstdio>
 #include <exception>
 
+#include "instances/base/byte_message.hpp"
+#include "instances/base/child_process.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/number_format.hpp"
-#include "solvers/child_process.hpp"
-#include "solvers/deadline.hpp"
 #include "solvers/lp/lp_rounding.hpp"
 
 namespace osvp {
@@ -432,11 +433,11 @@ void decode_free_lp(const std::string& bytes, LpRelaxationResult& r) {
   r.ipopt_runs = in.get<std::int32_t>();
 }
 
-// Ipopt in a child process (solvers/child_process.hpp): its set-up (a first sparse factorization,
-// ~15 s on rail507) looks at no clock and cannot be stopped from outside, so the child is killed
-// at the deadline plus a small grace. Killed, the LP has no iterate: x is the box (fixed columns 1,
-// the rest 0), the multipliers are 0 (their Lagrangian bound, the fixed cost, stays valid) and the
-// status is "stopped".
+// Ipopt in a child process (instances/base/child_process.hpp): its set-up (a first sparse
+// factorization, ~15 s on rail507) looks at no clock and cannot be stopped from outside, so the
+// child is killed at the deadline plus a small grace. Killed, the LP has no iterate: x is the box
+// (fixed columns 1, the rest 0), the multipliers are 0 (their Lagrangian bound, the fixed cost,
+// stays valid) and the status is "stopped".
 void solve_free_lp_in_child(const Instance& model, const FreeLp& lp, const LpOptions& options,
                             const Deadline& deadline, LpRelaxationResult& result) {
   const ChildOutcome child = run_in_child(
@@ -444,7 +445,7 @@ void solve_free_lp_in_child(const Instance& model, const FreeLp& lp, const LpOpt
         solve_free_lp(model, lp, options, deadline, result);
         return encode_free_lp(result);
       },
-      deadline, child_grace_seconds(deadline));
+      deadline, child_grace_seconds(deadline), "the solver process");
   if (child.kind == ChildOutcome::Kind::kFinished) {
     decode_free_lp(child.bytes, result);
     if (result.x.size() != model.num_columns() || result.row_duals.size() != model.num_rows() ||

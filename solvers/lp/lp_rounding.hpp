@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "instances/instance.hpp"
-#include "solvers/deadline.hpp"
+#include "instances/base/deadline.hpp"
 
 namespace osvp {
 

@@ -1,9 +1,16 @@
-// Wall-clock limit plus the interrupt flag, checked in every back end's loops.
+// Wall-clock limit plus the interrupt flag, checked in every stage's loops.
+//
+// A Deadline is started at construction; expired() is true once `limit_seconds` of steady-clock
+// time have passed or the interrupt flag (Ctrl-C, set by a signal handler) is set. Every call is
+// O(1) and reads the flag with a relaxed load: the flag only ever goes from false to true, and a
+// stage that sees it one check late stops one step late, nothing worse.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <limits>
+
+#include "instances/base/error.hpp"
 
 namespace osvp {
 
@@ -29,5 +36,11 @@ class Deadline {
   double limit_;
   const std::atomic<bool>* interrupt_;
 };
+
+// Throws Interrupted when `interrupt` is set (a null flag is never set): what a stage calls
+// between two steps that must not be cut short, e.g. before it writes outputs.
+inline void throw_if_interrupted(const std::atomic<bool>* interrupt) {
+  if (interrupt != nullptr && interrupt->load()) throw Interrupted();
+}
 
 }  // namespace osvp
