@@ -1,10 +1,12 @@
 // osvp: one-shot view planning from a prior mesh, and a testbed for set-covering solvers.
 #include <signal.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +22,15 @@ osvp::CommandContext* g_context = nullptr;
 
 extern "C" void on_interrupt(int) {
   if (g_context != nullptr) g_context->interrupted.store(true);
+}
+
+// A field's error under the flag that sets it: "object_radius must ..." -> "--object-radius must
+// ...". Every field the library names is its flag in snake case (docs/cli.md, python/).
+std::string user_message(const osvp::InputError& e) {
+  if (e.field().empty()) return e.what();
+  std::string flag = "--" + e.field();
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag + " " + e.problem();
 }
 
 }  // namespace
@@ -81,7 +92,7 @@ int main(int argc, char** argv) {
     std::cerr << "osvp: interrupted; no output written\n";
     return exit_code::kInterrupted;
   } catch (const InputError& e) {
-    std::cerr << "osvp: error: " << e.what() << '\n';
+    std::cerr << "osvp: error: " << user_message(e) << '\n';
     return exit_code::kInputError;
   } catch (const CheckFailure& e) {
     std::cerr << "osvp: internal error: " << e.what() << '\n';

@@ -370,7 +370,7 @@ const CatalogueCase kCases[] = {
     {"plan_on_dev_null", "plan /dev/null {P} -o {D}/plan", 1,
      "osvp: error: /dev/null: file is empty", "{D}/plan"},
     {"pattern_count_too_large", "plan {D}/tetra.off --planner pattern --count 1000000 {P} -o {D}/plan", 1,
-     "osvp: error: --count 1000000 is more views than a generated pattern can have (at most 1000); give a pattern file with --pattern FILE", "{D}/plan"},
+     "osvp: error: --count 1000000 is more views than a generated pattern can have (at most 1000); give a pattern file", "{D}/plan"},
     {"capture_zero_width", "capture {D}/tetra.off {D}/nope.json --width 0 --height 10 -o {D}/capture", 1,
      "osvp: error: --width must be a positive number of pixels, got 0", "{D}/capture"},
 };

@@ -27,7 +27,7 @@ std::vector<Eigen::Vector3d> unit_vectors(const std::vector<Eigen::Vector3d>& v)
 }
 
 void check_options(const TestViewOptions& o) {
-  if (o.count < 1) throw InputError("--test-views must be >= 1");
+  if (o.count < 1) throw InputError::for_field("test_views", "must be >= 1");
   if (!(std::isfinite(o.radius) && o.radius > 0))
     throw InputError("test view radius must be positive and finite, not " +
                      format_double(o.radius));

@@ -34,38 +34,40 @@ class StageTimer {
 };
 
 void check_options(const PlanOptions& o) {
-  if (o.alpha < 1) throw InputError("--alpha must be at least 1");
+  if (o.alpha < 1) throw InputError::for_field("alpha", "must be at least 1");
   if (!(o.object_radius_m > 0) || !std::isfinite(o.object_radius_m))
-    throw InputError("--object-radius must be positive");
-  if (!o.initial_view.allFinite()) throw InputError("--initial-view must be finite");
+    throw InputError::for_field("object_radius", "must be positive");
+  if (!o.initial_view.allFinite()) throw InputError::for_field("initial_view", "must be finite");
   if (o.initial_view.z() < 0)
-    throw InputError("--initial-view must lie on the upper hemisphere (z >= 0)");
+    throw InputError::for_field("initial_view", "must lie on the upper hemisphere (z >= 0)");
   if (o.beta && (!(*o.beta >= 0) || !std::isfinite(*o.beta)))
-    throw InputError("--beta must be a finite number >= 0");
-  if (!(o.time_limit_seconds > 0)) throw InputError("--time-limit must be positive");
-  if (!(o.total_time_limit_seconds > 0)) throw InputError("--total-time-limit must be positive");
+    throw InputError::for_field("beta", "must be a finite number >= 0");
+  if (!(o.time_limit_seconds > 0)) throw InputError::for_field("time_limit", "must be positive");
+  if (!(o.total_time_limit_seconds > 0))
+    throw InputError::for_field("total_time_limit", "must be positive");
   if (!(o.view_radius > 0) || !std::isfinite(o.view_radius))
-    throw InputError("--view-radius must be positive and finite, got " +
-                     format_double(o.view_radius));
+    throw InputError::for_field("view_radius",
+                                "must be positive and finite, got " + format_double(o.view_radius));
   if (!(o.obstacle_radius > 0) || o.obstacle_radius >= o.view_radius)
-    throw InputError("--obstacle-radius " + format_double(o.obstacle_radius) +
-                     " must be positive and smaller than the view radius " +
-                     format_double(o.view_radius));
+    throw InputError::for_field("obstacle_radius",
+                                format_double(o.obstacle_radius) +
+                                    " must be positive and smaller than the view radius " +
+                                    format_double(o.view_radius));
   if (o.planner != PlannerKind::kOptimized && o.count < 1)
-    throw InputError("--count must be at least 1 for a baseline planner");
+    throw InputError::for_field("count", "must be at least 1 for a baseline planner");
   if (o.planner == PlannerKind::kPattern && o.pattern_file.empty() && o.count > kMaxTammesViews)
-    throw InputError("--count " + std::to_string(o.count) +
-                     " is more views than a generated "
-                     "pattern can have (at most " +
-                     std::to_string(kMaxTammesViews) +
-                     "); give a pattern file with --pattern FILE");
+    throw InputError::for_field("count", std::to_string(o.count) +
+                                             " is more views than a generated "
+                                             "pattern can have (at most " +
+                                             std::to_string(kMaxTammesViews) +
+                                             "); give a pattern file");
 }
 
 std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, std::int32_t count,
                                            std::uint64_t seed) {
   if (count > n)
-    throw InputError("--count " + std::to_string(count) + " exceeds the " + std::to_string(n) +
-                     " candidate views");
+    throw InputError::for_field(
+        "count", std::to_string(count) + " exceeds the " + std::to_string(n) + " candidate views");
   std::vector<std::int32_t> others;
   for (std::int32_t j = 0; j < n; ++j)
     if (j != start) others.push_back(j);

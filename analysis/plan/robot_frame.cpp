@@ -54,17 +54,17 @@ Eigen::Isometry3d ObjectPose::object_to_base() const {
 
 ObjectPose object_pose_from_values(const std::vector<double>& values) {
   if (values.size() != 3 && values.size() != 7)
-    throw InputError("--object-pose takes X Y Z or X Y Z QW QX QY QZ, got " +
-                     std::to_string(values.size()) + " values");
+    throw InputError::for_field("object_pose", "takes X Y Z or X Y Z QW QX QY QZ, got " +
+                                                   std::to_string(values.size()) + " values");
   for (double v : values)
-    if (!std::isfinite(v)) throw InputError("--object-pose values must be finite");
+    if (!std::isfinite(v)) throw InputError::for_field("object_pose", "values must be finite");
   ObjectPose pose;
   pose.position_m = Eigen::Vector3d(values[0], values[1], values[2]);
   if (values.size() == 7) {
     const Eigen::Quaterniond q(values[3], values[4], values[5], values[6]);
     // A quaternion this short is zero up to rounding: its direction means nothing.
     if (!(q.norm() > 1e-9))
-      throw InputError("--object-pose quaternion QW QX QY QZ must not be zero");
+      throw InputError::for_field("object_pose", "quaternion QW QX QY QZ must not be zero");
     pose.orientation = q.normalized();
   }
   return pose;

@@ -504,7 +504,7 @@ class StudyScheduler {
 }  // namespace
 
 StudyResult run_study(const StudySpec& spec, const StudyRunOptions& options) {
-  if (options.jobs < 1) throw InputError("--jobs must be at least 1");
+  if (options.jobs < 1) throw InputError::for_field("jobs", "must be at least 1");
   const std::vector<LoadedObject> objects = load_study_objects(spec);
   std::vector<bool> geometry;
   for (const auto& o : objects) geometry.push_back(o.has_geometry);

@@ -644,7 +644,7 @@ Shard parse_shard(const std::string& text) {
   if (slash == std::string::npos || !parse_int64(text.substr(0, slash), s.index) ||
       !parse_int64(text.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 ||
       s.index > s.count)
-    throw InputError("--shard '" + text + "' is not K/N with 1 <= K <= N");
+    throw InputError::for_field("shard", "'" + text + "' is not K/N with 1 <= K <= N");
   return s;
 }
 

@@ -21,4 +21,11 @@ InputError::InputError(std::string source, std::int64_t line, const std::string&
 InputError::InputError(const std::string& problem)
     : std::runtime_error(problem), problem_(problem) {}
 
+InputError InputError::for_field(const std::string& field, const std::string& problem) {
+  InputError e(field + " " + problem);
+  e.problem_ = problem;
+  e.field_ = field;
+  return e;
+}
+
 }  // namespace osvp

@@ -40,17 +40,18 @@ class StageClock {
 
 void check_parameters(const InstanceBuildOptions& o) {
   if (o.grid < 2 || o.grid > kMaxCellsPerAxis)
-    throw InputError("--grid must be in [2, " + std::to_string(kMaxCellsPerAxis) + "], got " +
-                     std::to_string(o.grid));
+    throw InputError::for_field("grid", "must be in [2, " + std::to_string(kMaxCellsPerAxis) +
+                                            "], got " + std::to_string(o.grid));
   if (!(o.view_radius > 1) || !std::isfinite(o.view_radius))
-    throw InputError("--view-radius must be finite and > 1 (the object's radius in object units)");
+    throw InputError::for_field("view_radius",
+                                "must be finite and > 1 (the object's radius in object units)");
   // Ray origins become OctoMap keys: they must lie inside its key range.
   const double key_range = (kOctomapKeyOffset - 1) * grid_resolution(o.grid);
   if (o.view_radius >= key_range)
-    throw InputError("--view-radius must be below " + std::to_string(key_range) +
-                     " at this grid (the OctoMap key range)");
+    throw InputError::for_field("view_radius", "must be below " + std::to_string(key_range) +
+                                                   " at this grid (the OctoMap key range)");
   if (!(o.object_radius_m > 0) || !std::isfinite(o.object_radius_m))
-    throw InputError("--object-radius must be positive and finite");
+    throw InputError::for_field("object_radius", "must be positive and finite");
   if (!(o.visibility.max_range > 0) || !std::isfinite(o.visibility.max_range))
     throw InputError("the maximum ray range must be positive and finite");
 }
@@ -133,8 +134,8 @@ ViewSpace make_view_space(const std::string& spec, double radius, const TammesOp
   std::int64_t count = 0;
   if (!spec.empty() && spec.find_first_not_of("0123456789") == std::string::npos) {
     if (!parse_int64(spec, count) || count < 1 || count > kMaxTammesViews)
-      throw InputError("--views " + spec + ": the number of views must be in [1, " +
-                       std::to_string(kMaxTammesViews) + "]");
+      throw InputError::for_field("views", spec + ": the number of views must be in [1, " +
+                                               std::to_string(kMaxTammesViews) + "]");
     views.directions = cached_tammes_directions(static_cast<int>(count), tammes);
     views.source = "tammes:" + spec;
   } else {

@@ -90,7 +90,7 @@ def test_poses_yaml_parses_and_matches_the_plan(tmp_path):
 def test_plan_errors():
     with pytest.raises(TypeError, match="unexpected keyword argument 'alpah'"):
         osvp.plan(alpah=3)
-    with pytest.raises(ValueError, match="^--alpha must be at least 1$"):
+    with pytest.raises(ValueError, match="^alpha must be at least 1$"):
         osvp.plan(alpha=0)
     with pytest.raises(ValueError, match="quaternion QW QX QY QZ must not be zero"):
         osvp.plan(object_pose=[0, 0, 0, 0, 0, 0, 0], **SMALL)
