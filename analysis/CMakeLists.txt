@@ -12,9 +12,9 @@ add_library(osvp_analysis STATIC
   capture/ray_caster.cpp
   capture/render_image.cpp
   capture/transforms_json.cpp
-  checked_solve.cpp
-  checker.cpp
-  data_root.cpp
+  verification/checked_solve.cpp
+  verification/checker.cpp
+  environment/data_root.cpp
   evaluation/coverage_proxies.cpp
   evaluation/image_metrics.cpp
   evaluation/radiance_field.cpp
@@ -31,8 +31,8 @@ add_library(osvp_analysis STATIC
   path/path_heuristic.cpp
   path/path_one_tree.cpp
   path/path_reduced_cost.cpp
-  solution_file.cpp
-  versions.cpp
+  verification/solution_file.cpp
+  environment/versions.cpp
   study/csv.cpp
   study/study_merge.cpp
   study/study_runner.cpp

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "formulations/distance_constraints.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
-#include "instances/base/deadline.hpp"
 #include "solvers/local_search.hpp"
 
 namespace osvp {

@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "app/command_context.hpp"
 #include "app/common_options.hpp"
 #include "app/exit_codes.hpp"

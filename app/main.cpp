@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "app/command_context.hpp"
 #include "app/exit_codes.hpp"
 #include "instances/base/error.hpp"

@@ -1,6 +1,6 @@
-// Helpers for benchmark programs: optional data under the data root (analysis/data_root.hpp),
-// timing with medians, table printing, and the options several programs share on their CLI11
-// command lines.
+// Helpers for benchmark programs: optional data under the data root
+// (analysis/environment/data_root.hpp), timing with medians, table printing, and the options
+// several programs share on their CLI11 command lines.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -20,12 +20,12 @@
 #include <string>
 #include <system_error>
 #include <vector>
-#include "analysis/data_root.hpp"
+#include "analysis/environment/data_root.hpp"
 
 namespace osvp::bench {
 
-// DATA_ROOT/relative (analysis/data_root.hpp); a missing file ends the program with the one-line
-// message that says what it is and how to get it, and exit code 2.
+// DATA_ROOT/relative (analysis/environment/data_root.hpp); a missing file ends the program with the
+// one-line message that says what it is and how to get it, and exit code 2.
 inline std::string data_file(const std::string& relative) {
   try {
     return osvp::data_file(relative);

@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <regex>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/branch_and_bound.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/greedy.hpp"

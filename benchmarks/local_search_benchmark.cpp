@@ -28,7 +28,7 @@
 #include <regex>
 #include <string>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/local_search.hpp"

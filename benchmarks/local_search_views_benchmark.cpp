@@ -34,8 +34,8 @@
 #include <vector>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
 #include "analysis/plan/planner.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "benchmarks/paper_models.hpp"
 #include "instances/formats/instance_io.hpp"

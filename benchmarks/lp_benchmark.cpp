@@ -23,7 +23,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "formulations/presolve.hpp"
 #include "instances/base/random.hpp"

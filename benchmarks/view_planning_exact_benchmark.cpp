@@ -18,8 +18,8 @@
 #include <regex>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
 #include "analysis/plan/planner.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "benchmarks/bench_support.hpp"
 #include "benchmarks/paper_models.hpp"
 #include "instances/visibility/instance_builder.hpp"

@@ -3,8 +3,8 @@
 // every row, no conflict pair inside S. O(columns + nonzeros + conflicts).
 //
 // The solvers' own check before they trust a selection from outside (an
-// initial solution, a heuristic's); analysis/checker.hpp re-checks every reported solution
-// independently, with a reason for each failure.
+// initial solution, a heuristic's); analysis/verification/checker.hpp re-checks every reported
+// solution independently, with a reason for each failure.
 #pragma once
 
 #include <optional>

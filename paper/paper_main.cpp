@@ -6,7 +6,8 @@
 //                   [--random-seeds 3] [--test-views 100] [--width 200] [--height 150]
 //                   [--iterations 0]   (--help lists them)
 //   --views authors (default): the paper's 144 views and PRV patterns, read from the data root
-//   ($OSVP_DATA/reference/hemisphere/, analysis/data_root.hpp); N: osvp's own Tammes set.
+//   ($OSVP_DATA/reference/hemisphere/, analysis/environment/data_root.hpp); N: osvp's own Tammes
+//   set.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,7 +19,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "analysis/versions.hpp"
+#include "analysis/environment/versions.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "paper/paper_runs.hpp"

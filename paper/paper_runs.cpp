@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "analysis/data_root.hpp"
+#include "analysis/environment/data_root.hpp"
 #include "analysis/evaluation/plan_scene.hpp"
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"

@@ -42,8 +42,8 @@ struct Run {
 struct PaperConfig {
   std::string mesh_cache;  // scripts/fetch-meshes.sh's directory
   // The candidate views: "authors" = the paper's 144-view set and its N-view PRV patterns from
-  // the data root (analysis/data_root.hpp; missing files are an error, never replaced), or a
-  // count N = osvp's own Tammes set of N views with Tammes patterns for the baselines.
+  // the data root (analysis/environment/data_root.hpp; missing files are an error, never replaced),
+  // or a count N = osvp's own Tammes set of N views with Tammes patterns for the baselines.
   std::string views = "authors";
   std::string out_dir;  // paper/out
   std::vector<int> alphas{1, 2, 3, 4, 5, 6, 7};

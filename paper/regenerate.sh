@@ -3,7 +3,7 @@
 # the public meshes: set-up, build, fetch the meshes, run the experiments, draw the figures.
 #   paper/regenerate.sh [--only REGEX] [--alphas LO-HI] [--views authors|N]
 # The default --views authors reads the paper authors' view patterns from the data root
-# ($OSVP_DATA, else ../shared beside the repository; see analysis/data_root.hpp); --views 144 uses
+# ($OSVP_DATA, else ../shared beside the repository; see analysis/environment/data_root.hpp); --views 144 uses
 # osvp's own Tammes set and needs no data.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "python/bindings.hpp"
 
 namespace osvp::python {

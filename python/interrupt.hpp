@@ -6,8 +6,8 @@
 // replaces Python's (sigaction; restored afterwards); the back ends return promptly, and the
 // call then re-delivers the interrupt to Python (PyErr_SetInterrupt), whose handler raises
 // KeyboardInterrupt (or whatever the user installed). No thread is started: CBC and Ipopt run in
-// forked children (instances/base/child_process.hpp), which must not fork beside other threads. Calls
-// from other threads run without an interrupt (Python delivers signals to the main thread
+// forked children (instances/base/child_process.hpp), which must not fork beside other threads.
+// Calls from other threads run without an interrupt (Python delivers signals to the main thread
 // only), and when SIGINT is ignored (signal.SIG_IGN) it stays ignored.
 //
 // run_interruptible(work) runs work(flag) with the GIL released; `work` must not touch Python

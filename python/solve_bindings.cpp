@@ -2,16 +2,16 @@
 //
 // solve() is `osvp solve`: formulate (when options are given), presolve (unless told not to),
 // run the back end with the GIL released, and check the result with the independent checker on
-// the model that was asked about (analysis/checked_solve.hpp). A rejected result raises
-// osvp.CheckFailure; the returned Solution is always a verified one.
+// the model that was asked about (analysis/verification/checked_solve.hpp). A rejected result
+// raises osvp.CheckFailure; the returned Solution is always a verified one.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/formulation.hpp"
 #include "instances/base/error.hpp"
 #include "python/bindings.hpp"

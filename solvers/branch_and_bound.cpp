@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "solvers/cover_state.hpp"
 #include "instances/base/deadline.hpp"
+#include "solvers/cover_state.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/independence_bound.hpp"
 #include "solvers/local_search.hpp"

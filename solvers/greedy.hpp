@@ -11,9 +11,9 @@
 
 #include <vector>
 
+#include "instances/base/deadline.hpp"
 #include "solvers/backend.hpp"
 #include "solvers/cover_state.hpp"
-#include "instances/base/deadline.hpp"
 
 namespace osvp {
 

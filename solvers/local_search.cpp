@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <optional>
 
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/column_core.hpp"
 #include "solvers/cover_state.hpp"
-#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/indexed_heap.hpp"
 #include "solvers/lagrangian.hpp"

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "instances/base/deadline.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/cover_state.hpp"
-#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 

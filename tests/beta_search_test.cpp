@@ -6,13 +6,13 @@
 #include <fstream>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "formulations/distance_constraints.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
-#include "instances/base/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 #include "tests/test_support.hpp"

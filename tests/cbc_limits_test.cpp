@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "solvers/backend.hpp"
 #include "tests/test_support.hpp"
 

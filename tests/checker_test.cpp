@@ -1,7 +1,7 @@
 // The checker catches each kind of violation and each unproved claim, naming the first one.
 #include <gtest/gtest.h>
 
-#include "analysis/checker.hpp"
+#include "analysis/verification/checker.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "tests/test_support.hpp"
 

@@ -1,5 +1,6 @@
-// The data root of the optional data (analysis/data_root.hpp) and the repository's own test data.
-#include "analysis/data_root.hpp"
+// The data root of the optional data (analysis/environment/data_root.hpp) and the repository's own
+// test data.
+#include "analysis/environment/data_root.hpp"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>

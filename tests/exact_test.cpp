@@ -2,7 +2,7 @@
 // with the proven optima of the shared benchmarks; claims are only made when proved.
 #include <gtest/gtest.h>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"

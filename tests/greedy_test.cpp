@@ -1,8 +1,8 @@
 // Greedy: hand-checked cases, honesty when stuck, and never below a proven optimum.
 #include <gtest/gtest.h>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/greedy.hpp"
 #include "tests/test_support.hpp"

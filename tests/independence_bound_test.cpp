@@ -2,7 +2,7 @@
 // back end's proof of infeasibility where the LP with clique rows is still feasible.
 #include <gtest/gtest.h>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "instances/base/random.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/independence_bound.hpp"

@@ -3,7 +3,7 @@
 // implementation) while close to it, and a core model whose selections are feasible originals.
 #include <gtest/gtest.h>
 
-#include "analysis/checker.hpp"
+#include "analysis/verification/checker.hpp"
 #include "solvers/column_core.hpp"
 #include "solvers/lagrangian.hpp"
 #include "solvers/lp/covering_lp.hpp"

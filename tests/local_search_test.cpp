@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"

@@ -5,7 +5,7 @@
 
 #include <regex>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/lp/lp_ipopt.hpp"

@@ -3,10 +3,10 @@
 
 #include <filesystem>
 
-#include "analysis/checker.hpp"
 #include "analysis/plan/plan_outputs.hpp"
 #include "analysis/plan/planner.hpp"
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/checker.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "tests/test_support.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <regex>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/presolve.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "analysis/plan/robot_frame.hpp"
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "tests/test_support.hpp"
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <set>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/branch_and_bound.hpp"

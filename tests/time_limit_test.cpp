@@ -19,9 +19,9 @@
 #include <thread>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
 #include "analysis/plan/planner.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/formulation.hpp"
 #include "instances/base/deadline.hpp"
 #include "instances/formats/instance_io.hpp"

@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "analysis/capture/png_image.hpp"
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/output_directory.hpp"

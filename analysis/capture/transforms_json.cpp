@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "analysis/capture/png_image.hpp"
-#include "analysis/solution_file.hpp"
-#include "analysis/versions.hpp"
+#include "analysis/environment/versions.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/output_directory.hpp"

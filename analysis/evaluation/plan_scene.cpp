@@ -5,7 +5,7 @@
 
 #include "analysis/capture/capture.hpp"
 #include "analysis/capture/transforms_json.hpp"
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/visibility/instance_builder.hpp"

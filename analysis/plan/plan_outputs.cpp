@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "analysis/capture/transforms_json.hpp"
-#include "analysis/solution_file.hpp"
-#include "analysis/versions.hpp"
+#include "analysis/environment/versions.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/voxels/surface_voxels.hpp"

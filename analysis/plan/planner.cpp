@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/formulation.hpp"
 #include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"

@@ -15,8 +15,8 @@
 #include <stdexcept>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "instances/base/byte_message.hpp"
 #include "instances/base/child_process.hpp"
 #include "instances/base/deadline.hpp"

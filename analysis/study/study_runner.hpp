@@ -6,9 +6,9 @@
 // for the time columns (and results a time limit decided).
 //
 // Why processes, not threads: CBC and Ipopt run in a child process of their own to honour a
-// hard time limit (instances/base/child_process.hpp), and a fork from a multi-threaded process copies
-// whatever lock another thread held at that moment (the allocator's, a stdio stream's) into a
-// child that can then never take it: measured, a parallel study with CBC hung in the
+// hard time limit (instances/base/child_process.hpp), and a fork from a multi-threaded process
+// copies whatever lock another thread held at that moment (the allocator's, a stdio stream's) into
+// a child that can then never take it: measured, a parallel study with CBC hung in the
 // AddressSanitizer build, its CBC child waiting forever on the allocator lock of the other
 // thread. A run process is single-threaded, so its own forks are safe. It also isolates the
 // libraries that are not safe to run twice at once in one process (CBC, coin-or/Cbc#332;

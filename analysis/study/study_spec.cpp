@@ -7,7 +7,7 @@
 #include <map>
 #include <tuple>
 
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/base/sha256.hpp"

@@ -19,8 +19,8 @@
 // time limit and Ctrl-C are honoured by the intermediate callback (wall clock; max_cpu_time is set
 // as well). Ipopt's set-up (its first sparse factorization, ~15 s on rail507) calls no callback,
 // so with a finite limit or an interrupt flag Ipopt runs in a child process that is killed at
-// the limit plus a small grace (instances/base/child_process.hpp); killed, the LP has no iterate (x is
-// 0 on free columns, multipliers 0, the bound is the fixed cost) and its status is kStopped. The
+// the limit plus a small grace (instances/base/child_process.hpp); killed, the LP has no iterate (x
+// is 0 on free columns, multipliers 0, the bound is the fixed cost) and its status is kStopped. The
 // back end gives the LP 70 % of its limit and the rounding the rest (on rail507 the threshold
 // rounding alone takes ~0.1 s); rounding stops at the deadline without a selection if it must.
 //

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "instances/instance.hpp"
 #include "instances/base/deadline.hpp"
+#include "instances/instance.hpp"
 
 namespace osvp {
 

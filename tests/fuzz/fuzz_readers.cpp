@@ -13,8 +13,8 @@
 #include <string_view>
 
 #include "analysis/capture/transforms_json.hpp"
-#include "analysis/solution_file.hpp"
 #include "analysis/study/study_spec.hpp"
+#include "analysis/verification/solution_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"
 #include "instances/formats/matrix_market.hpp"

@@ -1,4 +1,4 @@
-#include "analysis/data_root.hpp"
+#include "analysis/environment/data_root.hpp"
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "analysis/checker.hpp"
+#include "analysis/verification/checker.hpp"
 
 #include <cmath>
 #include <vector>

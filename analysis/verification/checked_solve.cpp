@@ -1,8 +1,8 @@
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 
 #include <algorithm>
 
-#include "analysis/checker.hpp"
+#include "analysis/verification/checker.hpp"
 #include "solvers/postsolve.hpp"
 
 namespace osvp {

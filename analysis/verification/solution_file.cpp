@@ -1,9 +1,9 @@
-#include "analysis/solution_file.hpp"
+#include "analysis/verification/solution_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/versions.hpp"
+#include "analysis/environment/versions.hpp"
 #include "instances/base/atomic_file.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/text_reader.hpp"

@@ -1,4 +1,4 @@
-#include "analysis/versions.hpp"
+#include "analysis/environment/versions.hpp"
 
 #include <CbcConfig.h>
 #include <IpoptConfig.h>
