@@ -1,6 +1,8 @@
 # The test suite: GoogleTest, one executable, every test registered with ctest.
 add_executable(osvp_tests
   test_support.cpp
+  capture_test_support.cpp
+  path_test_support.cpp
   child_process_test.cpp
   conflict_graph_test.cpp
   enum_names_test.cpp
@@ -21,7 +23,11 @@ add_executable(osvp_tests
   formulation_cli_test.cpp
   presolve_test.cpp
   lp_ipopt_test.cpp
-  path_test.cpp
+  edge_cost_test.cpp
+  open_path_test.cpp
+  path_heuristic_test.cpp
+  path_one_tree_test.cpp
+  path_reduced_cost_test.cpp
   plan_test.cpp
   robot_frame_test.cpp
   statistics_test.cpp
@@ -31,7 +37,12 @@ add_executable(osvp_tests
   voxels_test.cpp
   lagrangian_test.cpp
   local_search_test.cpp
-  capture_test.cpp
+  ray_caster_test.cpp
+  png_image_test.cpp
+  transforms_json_test.cpp
+  capture_command_test.cpp
+  texture_test.cpp
+  appearance_test.cpp
   degradation_test.cpp
   evaluation_test.cpp
   image_metrics_test.cpp
