@@ -21,6 +21,7 @@
 #include <system_error>
 #include <vector>
 #include "analysis/environment/data_root.hpp"
+#include "instances/formats/known_optima.hpp"
 
 namespace osvp::bench {
 
@@ -35,31 +36,18 @@ inline std::string data_file(const std::string& relative) {
   }
 }
 
-struct KnownOptimum {
-  std::string name, file, kind;
-  double best = 0;
-  bool proven = false;
-};
+using osvp::KnownOptimum;
 
+// The known optima in the data root (instances/formats/known_optima.hpp); a missing or malformed
+// table ends the program with its one-line message and exit code 2.
 inline std::vector<KnownOptimum> known_optima() {
   const std::string file = data_file("benchmarks/known-optima.tsv");
-  std::ifstream in(file);
-  if (!in) {
-    std::cerr << "cannot open " << file << "\n";
+  try {
+    return osvp::read_known_optima(file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
     std::exit(2);
   }
-  std::vector<KnownOptimum> out;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    KnownOptimum k;
-    std::string status;
-    ss >> k.name >> k.file >> k.kind >> k.best >> status;
-    k.proven = status == "OPT";
-    if (!k.name.empty()) out.push_back(k);
-  }
-  return out;
 }
 
 // The mesh cache of scripts/fetch-meshes.sh.

@@ -11,6 +11,7 @@ add_library(osvp_instances STATIC
   instance.cpp
   selection_check.cpp
   formats/instance_io.cpp
+  formats/known_optima.cpp
   formats/matrix_market.cpp
   formats/mps_lp_format.cpp
   formats/native_format.cpp

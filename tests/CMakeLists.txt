@@ -5,6 +5,8 @@ add_executable(osvp_tests
   path_test_support.cpp
   child_process_test.cpp
   conflict_graph_test.cpp
+  selection_check_test.cpp
+  sorted_ranges_test.cpp
   enum_names_test.cpp
   checker_test.cpp
   data_root_test.cpp
@@ -16,6 +18,7 @@ add_executable(osvp_tests
   symmetry_test.cpp
   external_solvers_test.cpp
   formats_test.cpp
+  known_optima_test.cpp
   greedy_test.cpp
   instance_test.cpp
   distance_constraints_test.cpp

@@ -12,11 +12,7 @@ Instance small() {
   return read_instance(testing::source_path("tests/data/small-multicover.osvp"));
 }
 
-std::vector<ColumnIndex> cols(std::initializer_list<int> v) {
-  std::vector<ColumnIndex> out;
-  for (int c : v) out.emplace_back(c);
-  return out;
-}
+using testing::cols;
 
 Solution solution_of(std::vector<ColumnIndex> c, double objective, SolveStatus status,
                      double bound) {

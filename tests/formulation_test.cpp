@@ -11,11 +11,7 @@
 namespace osvp {
 namespace {
 
-std::vector<ColumnIndex> cols(std::initializer_list<int> list) {
-  std::vector<ColumnIndex> out;
-  for (int j : list) out.emplace_back(j);
-  return out;
-}
+using testing::cols;
 
 // A raw visibility-like instance: 6 voxels, 4 views on a square (side 2) at height 1.
 //   row 0: views {0,1,2,3}   row 1: {0,1}   row 2: {} demand 0 (seen by nobody)

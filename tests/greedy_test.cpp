@@ -14,14 +14,7 @@ TEST(Greedy, HandCheckedClassicCase) {
   // Elements 0..5; sets A={0,1,2,3} cost 4, B={0,1,4} cost 2, C={2,3,5} cost 2, D={4,5} cost 1.
   // Ratios A 4/4, B 2/3, C 2/3, D 1/2: D first. Then A 4/4, B 2/2, C 2/2 tie at 1 and the larger
   // gain wins: A. {A, D} costs 5 although {B, C} costs 4: the textbook case where greedy errs.
-  Instance in = make_unicost_instance(
-      "classic", CoverageMatrix::from_rows(4, {{ColumnIndex(0), ColumnIndex(1)},
-                                               {ColumnIndex(0), ColumnIndex(1)},
-                                               {ColumnIndex(0), ColumnIndex(2)},
-                                               {ColumnIndex(0), ColumnIndex(2)},
-                                               {ColumnIndex(1), ColumnIndex(3)},
-                                               {ColumnIndex(2), ColumnIndex(3)}}));
-  in.cost = ColumnVector<double>{4, 2, 2, 1};
+  const Instance in = testing::greedy_trap_instance();
   GreedyBackend greedy;
   const Solution s = solve_checked(greedy, in, {});
   EXPECT_EQ(s.status, SolveStatus::kFeasible);

@@ -172,14 +172,7 @@ TEST(LocalSearch, IsRegisteredAsABackend) {
 
 TEST(LocalSearch, FindsTheOptimumWhereGreedyErs) {
   // Greedy's textbook mistake (tests/greedy_test.cpp): {A, D} costs 5, {B, C} costs 4.
-  Instance in = make_unicost_instance(
-      "classic", CoverageMatrix::from_rows(4, {{ColumnIndex(0), ColumnIndex(1)},
-                                               {ColumnIndex(0), ColumnIndex(1)},
-                                               {ColumnIndex(0), ColumnIndex(2)},
-                                               {ColumnIndex(0), ColumnIndex(2)},
-                                               {ColumnIndex(1), ColumnIndex(3)},
-                                               {ColumnIndex(2), ColumnIndex(3)}}));
-  in.cost = ColumnVector<double>{4, 2, 2, 1};
+  const Instance in = testing::greedy_trap_instance();
   LocalSearchBackend ls;
   const Solution s = solve_checked(ls, in, budget(200));
   // The LP bound is 4, and so is the Lagrangian one: the search stops at {B, C}, proved optimal.

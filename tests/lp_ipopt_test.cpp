@@ -15,11 +15,7 @@
 namespace osvp {
 namespace {
 
-std::vector<ColumnIndex> cols(std::initializer_list<int> list) {
-  std::vector<ColumnIndex> out;
-  for (int j : list) out.emplace_back(j);
-  return out;
-}
+using testing::cols;
 
 // min x0 + 3 x1 + x2  s.t.  x0 + x1 >= 1,  x1 + x2 >= 1,  x0 + x2 <= 1,  0 <= x <= 1.
 // With x1 = t: x0, x2 >= 1 - t and x0 + x2 <= 1 force t >= 1/2; cost >= 2(1 - t) + 3t = 2 + t, so

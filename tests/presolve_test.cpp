@@ -17,11 +17,7 @@
 namespace osvp {
 namespace {
 
-std::vector<ColumnIndex> cols(std::initializer_list<int> list) {
-  std::vector<ColumnIndex> out;
-  for (int j : list) out.emplace_back(j);
-  return out;
-}
+using testing::cols;
 
 Instance make(std::int32_t n, const std::vector<std::vector<ColumnIndex>>& rows,
               std::vector<std::int32_t> demand) {

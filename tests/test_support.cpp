@@ -137,19 +137,35 @@ Instance random_instance(std::uint64_t seed, const RandomInstanceSpec& spec) {
 }
 
 std::vector<KnownOptimum> known_optima() {
-  std::ifstream in(data_path("benchmarks/known-optima.tsv"));
-  std::vector<KnownOptimum> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    KnownOptimum k;
-    std::string status;
-    ss >> k.name >> k.file >> k.kind >> k.best >> status;
-    k.proven = status == "OPT";
-    if (!k.name.empty()) out.push_back(k);
-  }
+  return read_known_optima(data_path("benchmarks/known-optima.tsv"));
+}
+
+std::vector<ColumnIndex> cols(std::initializer_list<int> list) {
+  std::vector<ColumnIndex> out;
+  for (int j : list) out.emplace_back(j);
   return out;
+}
+
+// 4 columns, rows {0,1} {1,2} {2,3} with demand 1, conflicts (0,1), (0,2), (2,3).
+Instance small_conflict_instance() {
+  Instance in;
+  in.matrix = CoverageMatrix::from_rows(4, {{ColumnIndex(0), ColumnIndex(1)},
+                                            {ColumnIndex(1), ColumnIndex(2)},
+                                            {ColumnIndex(2), ColumnIndex(3)}});
+  in.cost = ColumnVector<double>{1, 2, 3, 4};
+  in.demand = RowVector<std::int32_t>{1, 1, 1};
+  in.conflicts = {{ColumnIndex(0), ColumnIndex(1)},
+                  {ColumnIndex(0), ColumnIndex(2)},
+                  {ColumnIndex(2), ColumnIndex(3)}};
+  return in;
+}
+
+Instance greedy_trap_instance() {
+  Instance in = make_unicost_instance(
+      "classic", CoverageMatrix::from_rows(4, {cols({0, 1}), cols({0, 1}), cols({0, 2}),
+                                               cols({0, 2}), cols({1, 3}), cols({2, 3})}));
+  in.cost = ColumnVector<double>{4, 2, 2, 1};
+  return in;
 }
 
 }  // namespace osvp::testing

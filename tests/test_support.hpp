@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "instances/formats/known_optima.hpp"
 #include "instances/instance.hpp"
 
 namespace osvp::testing {
@@ -64,12 +66,20 @@ struct RandomInstanceSpec {
 };
 Instance random_instance(std::uint64_t seed, const RandomInstanceSpec& spec);
 
-// Known optimum of a shared benchmark instance from known-optima.tsv (-1 if absent).
-struct KnownOptimum {
-  std::string name, file, kind;
-  double best = 0;
-  bool proven = false;
-};
+// The known optima of the instances in tests/data/benchmarks (instances/formats/known_optima.hpp).
 std::vector<KnownOptimum> known_optima();
+
+// Column indices from plain numbers: cols({0, 2}) is {ColumnIndex(0), ColumnIndex(2)}.
+std::vector<ColumnIndex> cols(std::initializer_list<int> list);
+
+// Elements 0..5; sets A={0,1,2,3} cost 4, B={0,1,4} cost 2, C={2,3,5} cost 2, D={4,5} cost 1
+// (the matrix by rows: element i lists the sets that hold it). Greedy takes D, then A: {A, D}
+// costs 5 although {B, C} costs 4, the textbook case where greedy errs (greedy_test, and the
+// local search that repairs it, local_search_test).
+Instance greedy_trap_instance();
+
+// 4 columns of costs 1..4, rows {0,1} {1,2} {2,3} with demand 1, conflicts (0,1), (0,2), (2,3)
+// (conflict_graph_test, selection_check_test).
+Instance small_conflict_instance();
 
 }  // namespace osvp::testing
