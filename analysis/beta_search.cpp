@@ -8,11 +8,11 @@
 #include <memory>
 #include <thread>
 
-#include "analysis/checked_solve.hpp"
+#include "analysis/verification/checked_solve.hpp"
 #include "formulations/distance_constraints.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
-#include "solvers/deadline.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 

@@ -1,6 +1,13 @@
 # The test suite: GoogleTest, one executable, every test registered with ctest.
 add_executable(osvp_tests
   test_support.cpp
+  capture_test_support.cpp
+  path_test_support.cpp
+  child_process_test.cpp
+  conflict_graph_test.cpp
+  selection_check_test.cpp
+  sorted_ranges_test.cpp
+  enum_names_test.cpp
   checker_test.cpp
   data_root_test.cpp
   cli_test.cpp
@@ -12,6 +19,7 @@ add_executable(osvp_tests
   symmetry_test.cpp
   external_solvers_test.cpp
   formats_test.cpp
+  known_optima_test.cpp
   greedy_test.cpp
   instance_test.cpp
   distance_constraints_test.cpp
@@ -19,7 +27,11 @@ add_executable(osvp_tests
   formulation_cli_test.cpp
   presolve_test.cpp
   lp_ipopt_test.cpp
-  path_test.cpp
+  edge_cost_test.cpp
+  open_path_test.cpp
+  path_heuristic_test.cpp
+  path_one_tree_test.cpp
+  path_reduced_cost_test.cpp
   plan_test.cpp
   robot_frame_test.cpp
   statistics_test.cpp
@@ -30,7 +42,12 @@ add_executable(osvp_tests
   core_pricing_test.cpp
   lagrangian_test.cpp
   local_search_test.cpp
-  capture_test.cpp
+  ray_caster_test.cpp
+  png_image_test.cpp
+  transforms_json_test.cpp
+  capture_command_test.cpp
+  texture_test.cpp
+  appearance_test.cpp
   degradation_test.cpp
   evaluation_test.cpp
   image_metrics_test.cpp

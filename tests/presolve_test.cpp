@@ -5,8 +5,8 @@
 
 #include <regex>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/presolve.hpp"
 #include "instances/base/random.hpp"
 #include "instances/formats/instance_io.hpp"
@@ -17,11 +17,7 @@
 namespace osvp {
 namespace {
 
-std::vector<ColumnIndex> cols(std::initializer_list<int> list) {
-  std::vector<ColumnIndex> out;
-  for (int j : list) out.emplace_back(j);
-  return out;
-}
+using testing::cols;
 
 Instance make(std::int32_t n, const std::vector<std::vector<ColumnIndex>>& rows,
               std::vector<std::int32_t> demand) {

@@ -19,15 +19,15 @@
 #include <thread>
 
 #include "analysis/beta_search.hpp"
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
 #include "analysis/plan/planner.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/formats/instance_io.hpp"
 #include "solvers/backend.hpp"
 #include "solvers/branch_and_bound.hpp"
-#include "solvers/child_process.hpp"
-#include "solvers/deadline.hpp"
+#include "solvers/solve_in_child.hpp"
 #include "tests/synthetic_view_planning.hpp"
 #include "tests/test_support.hpp"
 

@@ -4,15 +4,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "analysis/checked_solve.hpp"
-#include "analysis/checker.hpp"
+#include "analysis/verification/checked_solve.hpp"
+#include "analysis/verification/checker.hpp"
 #include "formulations/formulation.hpp"
+#include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "instances/base/random.hpp"
 #include "instances/views/view_space.hpp"
 #include "solvers/backend.hpp"
-#include "solvers/deadline.hpp"
 
 namespace osvp {
 namespace {
@@ -33,43 +33,41 @@ class StageTimer {
   std::chrono::steady_clock::time_point last_;
 };
 
-void check_interrupt(const std::atomic<bool>* interrupt) {
-  if (interrupt != nullptr && interrupt->load()) throw Interrupted();
-}
-
 void check_options(const PlanOptions& o) {
-  if (o.alpha < 1) throw InputError("--alpha must be at least 1");
+  if (o.alpha < 1) throw InputError::for_field("alpha", "must be at least 1");
   if (!(o.object_radius_m > 0) || !std::isfinite(o.object_radius_m))
-    throw InputError("--object-radius must be positive");
-  if (!o.initial_view.allFinite()) throw InputError("--initial-view must be finite");
+    throw InputError::for_field("object_radius", "must be positive");
+  if (!o.initial_view.allFinite()) throw InputError::for_field("initial_view", "must be finite");
   if (o.initial_view.z() < 0)
-    throw InputError("--initial-view must lie on the upper hemisphere (z >= 0)");
+    throw InputError::for_field("initial_view", "must lie on the upper hemisphere (z >= 0)");
   if (o.beta && (!(*o.beta >= 0) || !std::isfinite(*o.beta)))
-    throw InputError("--beta must be a finite number >= 0");
-  if (!(o.time_limit_seconds > 0)) throw InputError("--time-limit must be positive");
-  if (!(o.total_time_limit_seconds > 0)) throw InputError("--total-time-limit must be positive");
+    throw InputError::for_field("beta", "must be a finite number >= 0");
+  if (!(o.time_limit_seconds > 0)) throw InputError::for_field("time_limit", "must be positive");
+  if (!(o.total_time_limit_seconds > 0))
+    throw InputError::for_field("total_time_limit", "must be positive");
   if (!(o.view_radius > 0) || !std::isfinite(o.view_radius))
-    throw InputError("--view-radius must be positive and finite, got " +
-                     format_double(o.view_radius));
+    throw InputError::for_field("view_radius",
+                                "must be positive and finite, got " + format_double(o.view_radius));
   if (!(o.obstacle_radius > 0) || o.obstacle_radius >= o.view_radius)
-    throw InputError("--obstacle-radius " + format_double(o.obstacle_radius) +
-                     " must be positive and smaller than the view radius " +
-                     format_double(o.view_radius));
+    throw InputError::for_field("obstacle_radius",
+                                format_double(o.obstacle_radius) +
+                                    " must be positive and smaller than the view radius " +
+                                    format_double(o.view_radius));
   if (o.planner != PlannerKind::kOptimized && o.count < 1)
-    throw InputError("--count must be at least 1 for a baseline planner");
+    throw InputError::for_field("count", "must be at least 1 for a baseline planner");
   if (o.planner == PlannerKind::kPattern && o.pattern_file.empty() && o.count > kMaxTammesViews)
-    throw InputError("--count " + std::to_string(o.count) +
-                     " is more views than a generated "
-                     "pattern can have (at most " +
-                     std::to_string(kMaxTammesViews) +
-                     "); give a pattern file with --pattern FILE");
+    throw InputError::for_field("count", std::to_string(o.count) +
+                                             " is more views than a generated "
+                                             "pattern can have (at most " +
+                                             std::to_string(kMaxTammesViews) +
+                                             "); give a pattern file");
 }
 
 std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, std::int32_t count,
                                            std::uint64_t seed) {
   if (count > n)
-    throw InputError("--count " + std::to_string(count) + " exceeds the " + std::to_string(n) +
-                     " candidate views");
+    throw InputError::for_field(
+        "count", std::to_string(count) + " exceeds the " + std::to_string(n) + " candidate views");
   std::vector<std::int32_t> others;
   for (std::int32_t j = 0; j < n; ++j)
     if (j != start) others.push_back(j);
@@ -84,15 +82,7 @@ std::vector<std::int32_t> random_selection(std::int32_t n, std::int32_t start, s
 }  // namespace
 
 std::string planner_kind_name(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::kOptimized:
-      return "ours";
-    case PlannerKind::kRandom:
-      return "random";
-    case PlannerKind::kPattern:
-      return "pattern";
-  }
-  return "?";
+  return std::string(name_of(kPlannerKindNames, kind));
 }
 
 Eigen::Matrix3d frame_rotation(const std::string& up, const std::string& front,
@@ -140,7 +130,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
   plan.built = build_visibility_instance(build);
   for (const auto& t : plan.built.times) plan.times.push_back(t);
   timer.restart();
-  check_interrupt(interrupt);
+  throw_if_interrupted(interrupt);
   const Instance& raw = plan.built.instance;
   plan.start_candidate = nearest_candidate(raw.view_positions, options.initial_view).value();
 
@@ -179,7 +169,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.search = search_beta(raw, f, *backend, so, bs);
       timer.done("beta search and solve");
       if (!plan.search->found) {
-        check_interrupt(interrupt);
+        throw_if_interrupted(interrupt);
         throw InputError("no feasible plan: alpha " + std::to_string(options.alpha) +
                          " cannot be met even without distance constraints (" +
                          (plan.search->decided ? std::string("proved") : plan.search->note) + ")");
@@ -188,7 +178,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
       plan.solution = plan.search->solution;
       plan.beta = plan.search->beta;
     }
-    check_interrupt(interrupt);
+    throw_if_interrupted(interrupt);
     // A filter that keeps no voxel leaves nothing to plan for: the "plan" would be the start view
     // alone, optimal for an empty model, which is never what was asked.
     if (plan.model->model.num_rows() == 0)
@@ -239,7 +229,7 @@ PlanResult run_plan(const PlanOptions& options, const std::atomic<bool>* interru
   po.seed = options.seed;
   po.interrupt = interrupt;
   plan.path = shortest_open_path(points, start_index, geometry, po);
-  check_interrupt(interrupt);
+  throw_if_interrupted(interrupt);
   plan.waypoints = path_waypoints(points, plan.path.order, geometry, options.waypoint_step);
   timer.done("path");
   for (std::size_t k = 0; k < plan.path.order.size(); ++k) {

@@ -1,0 +1,25 @@
+// instances/conflict_graph.hpp on a hand-checked small case.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "instances/conflict_graph.hpp"
+#include "tests/test_support.hpp"
+
+namespace osvp {
+namespace {
+
+TEST(ConflictGraph, AdjacencyListsNeighboursInConflictOrder) {
+  const Instance in = testing::small_conflict_instance();
+  std::vector<std::int64_t> start;
+  std::vector<ColumnIndex> adjacent;
+  std::vector<std::int32_t> ids;
+  build_conflict_adjacency(in, start, adjacent, &ids);
+  EXPECT_EQ(start, (std::vector<std::int64_t>{0, 2, 3, 5, 6}));
+  EXPECT_EQ(adjacent, (std::vector<ColumnIndex>{ColumnIndex(1), ColumnIndex(2), ColumnIndex(0),
+                                                ColumnIndex(0), ColumnIndex(3), ColumnIndex(2)}));
+  EXPECT_EQ(ids, (std::vector<std::int32_t>{0, 1, 0, 1, 2, 2}));
+}
+
+}  // namespace
+}  // namespace osvp
