@@ -183,7 +183,7 @@ TEST(TimeLimit, BetaSearchHonoursItsTotalLimit) {
 }
 
 // An interrupt while the carry order's back end and its speculative final solve run on two
-// threads stops both promptly; the search says it is undecided.
+// threads stops both promptly; the result says what was not proved.
 TEST(TimeLimit, BetaSearchStopsBothThreadsWhenInterrupted) {
   const Instance raw = hard_view_instance();
   FormulationOptions f;
@@ -206,7 +206,9 @@ TEST(TimeLimit, BetaSearchStopsBothThreadsWhenInterrupted) {
   const double seconds = clock.elapsed();
   presser.join();
   EXPECT_LE(seconds, allowed(0.3));
-  EXPECT_FALSE(r.decided) << "the instance is too easy to test an interrupt";
+  // Interrupted in a probe (undecided) or in the final optimum (not proved optimal).
+  EXPECT_TRUE(!r.decided || r.solution.status != SolveStatus::kOptimal)
+      << "the instance is too easy to test an interrupt";
   // The heuristic checks found a feasible beta before the interrupt, so the back end's probe
   // had a speculative final solve beside it.
   ASSERT_TRUE(r.found);
