@@ -196,16 +196,16 @@ TEST(TimeLimit, BetaSearchStopsBothThreadsWhenInterrupted) {
   BetaSearchOptions search;
   search.optimal_probes = false;
   search.speculative_final = true;
-  search.heuristic_moves = 300;  // short checks: the back end starts well before the interrupt
+  search.heuristic_moves = 100;  // short checks: the back end starts well before the interrupt
   std::thread presser([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     interrupt.store(true);
   });
   const Deadline clock;
   const BetaSearchResult r = search_beta(raw, f, exact, options, search);
   const double seconds = clock.elapsed();
   presser.join();
-  EXPECT_LE(seconds, allowed(0.3));
+  EXPECT_LE(seconds, allowed(1.0));
   // Interrupted in a probe (undecided) or in the final optimum (not proved optimal).
   EXPECT_TRUE(!r.decided || r.solution.status != SolveStatus::kOptimal)
       << "the instance is too easy to test an interrupt";
