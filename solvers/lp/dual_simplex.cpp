@@ -44,13 +44,10 @@ DualSimplex::DualSimplex(SparseLp lp, std::uint64_t seed)
       row_vals_(std::move(lp.row_values)) {
   const auto n = static_cast<std::size_t>(n_);
   const auto m = static_cast<std::size_t>(m_);
-  cap_ = std::min(n, m);
   build_column_form();
-  true_cost_.assign(n + m, 0.0);
-  lower_.assign(n + m, 0.0);
-  upper_.assign(n + m, 0.0);
+  column_slot_.assign(n, -1);
+  size_for_rows();
   Random rng(seed);
-  cost_.assign(n + m, 0.0);
   for (std::size_t j = 0; j < n; ++j) {
     true_cost_[j] = lp.cost[j];
     // Tiny seeded perturbation against dual degeneracy (unit costs tie everywhere).
@@ -62,22 +59,6 @@ DualSimplex::DualSimplex(SparseLp lp, std::uint64_t seed)
     lower_[n + i] = lp.row_lower[i];
     upper_[n + i] = lp.row_upper[i];
   }
-  x_.assign(n + m, 0.0);
-  d_.assign(n + m, 0.0);
-  weight_.assign(n + m, 1.0);
-  status_.assign(n + m, kAtLower);
-  column_slot_.assign(n, -1);
-  row_slot_.assign(m, -1);
-  kinv_.assign(cap_ * cap_, 0.0);
-  y_.assign(m, 0.0);
-  rho_.assign(cap_, 0.0);
-  alpha_.assign(n + m, 0.0);
-  column_.assign(n + m, 0.0);
-  work_rows_.assign(m, 0.0);
-  work_flips_.assign(m, 0.0);
-  work_rho_rows_.assign(m, 0.0);
-  work_variables_.assign(n + m, 0.0);
-  work_tau_.assign(n + m, 0.0);
   reset_to_slack_basis();
 }
 
@@ -100,22 +81,12 @@ void DualSimplex::build_column_form() {
   }
 }
 
-void DualSimplex::add_rows(const SparseLp& rows) {
-  const std::int32_t added = rows.num_rows();
-  if (added == 0) return;
+void DualSimplex::size_for_rows() {
   const auto n = static_cast<std::size_t>(n_);
-  const auto old_m = static_cast<std::size_t>(m_);
-  const std::int64_t offset = row_start_.back();
-  for (std::size_t i = 1; i < rows.row_start.size(); ++i)
-    row_start_.push_back(offset + rows.row_start[i]);
-  row_cols_.insert(row_cols_.end(), rows.row_columns.begin(), rows.row_columns.end());
-  row_vals_.insert(row_vals_.end(), rows.row_values.begin(), rows.row_values.end());
-  m_ += added;
   const auto m = static_cast<std::size_t>(m_);
-  build_column_form();
-  // Kernel capacity min(n, m) may grow: re-lay K^{-1} out with the new stride.
+  // Kernel capacity min(n, m) grows with the rows: K^{-1} is laid out again with the new stride.
   const std::size_t cap = std::min(n, m);
-  if (cap > cap_) {
+  if (cap > cap_ || kinv_.empty()) {
     std::vector<double> wider(cap * cap, 0.0);
     const auto k = basic_columns_.size();
     for (std::size_t c = 0; c < k; ++c)
@@ -124,47 +95,65 @@ void DualSimplex::add_rows(const SparseLp& rows) {
     cap_ = cap;
     rho_.resize(cap_, 0.0);
   }
-  true_cost_.resize(n + m, 0.0);
-  cost_.resize(n + m, 0.0);
-  lower_.resize(n + m, 0.0);
-  upper_.resize(n + m, 0.0);
-  for (std::size_t i = old_m; i < m; ++i) {
-    lower_[n + i] = rows.row_lower[i - old_m];
-    upper_[n + i] = rows.row_upper[i - old_m];
-  }
-  x_.resize(n + m, 0.0);
-  d_.resize(n + m, 0.0);
+  // New logicals are basic (reset_to_slack_basis sets the structurals' status).
+  for (std::vector<double>* v : {&true_cost_, &cost_, &lower_, &upper_, &x_, &d_, &alpha_, &column_,
+                                 &work_variables_, &work_tau_})
+    v->resize(n + m, 0.0);
   weight_.resize(n + m, 1.0);
   status_.resize(n + m, kBasic);
   row_slot_.resize(m, -1);
-  y_.resize(m, 0.0);
-  alpha_.resize(n + m, 0.0);
-  column_.resize(n + m, 0.0);
-  work_rows_.resize(m, 0.0);
-  work_flips_.resize(m, 0.0);
-  work_rho_rows_.resize(m, 0.0);
-  work_variables_.resize(n + m, 0.0);
-  work_tau_.resize(n + m, 0.0);
-  // The new logicals are basic: their values are the rows' activities, their DSE weights those
-  // of loose rows (compute_dse_weights, for these rows only).
+  for (std::vector<double>* v : {&y_, &work_rows_, &work_flips_, &work_rho_rows_})
+    v->resize(m, 0.0);
+}
+
+double DualSimplex::loose_row_weight(std::int32_t i, std::vector<double>& w) const {
+  // Row i of B^{-1} for a loose logical is (G_{i,S} K^{-1}, -e_i).
   const auto k = basic_columns_.size();
-  std::vector<double> w(k);
-  for (std::size_t i = old_m; i < m; ++i) {
+  w.assign(k, 0.0);
+  bool any = false;
+  for (std::int64_t e = row_start_[static_cast<std::size_t>(i)];
+       e < row_start_[static_cast<std::size_t>(i) + 1]; ++e) {
+    const std::int32_t c =
+        column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+    if (c < 0) continue;
+    any = true;
+    const double g = row_vals_[static_cast<std::size_t>(e)];
+    const double* row = &kinv_[static_cast<std::size_t>(c) * cap_];
+    for (std::size_t r = 0; r < k; ++r) w[r] += g * row[r];
+  }
+  double s = 1.0;
+  if (any)
+    for (double v : w) s += v * v;
+  return s;
+}
+
+void DualSimplex::add_rows(const SparseLp& rows) {
+  const std::int32_t added = rows.num_rows();
+  if (added == 0) return;
+  const auto n = static_cast<std::size_t>(n_);
+  const std::int32_t old_m = m_;
+  const std::int64_t offset = row_start_.back();
+  for (std::size_t i = 1; i < rows.row_start.size(); ++i)
+    row_start_.push_back(offset + rows.row_start[i]);
+  row_cols_.insert(row_cols_.end(), rows.row_columns.begin(), rows.row_columns.end());
+  row_vals_.insert(row_vals_.end(), rows.row_values.begin(), rows.row_values.end());
+  m_ += added;
+  build_column_form();
+  size_for_rows();
+  // The new logicals are basic: their values are the rows' activities, their DSE weights those
+  // of loose rows.
+  std::vector<double> w;
+  for (std::int32_t i = old_m; i < m_; ++i) {
+    const auto u = n + static_cast<std::size_t>(i);
+    lower_[u] = rows.row_lower[static_cast<std::size_t>(i - old_m)];
+    upper_[u] = rows.row_upper[static_cast<std::size_t>(i - old_m)];
     double activity = 0;
-    std::fill(w.begin(), w.end(), 0.0);
-    for (std::int64_t e = row_start_[i]; e < row_start_[i + 1]; ++e) {
-      const auto j = static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)]);
-      const double g = row_vals_[static_cast<std::size_t>(e)];
-      activity += g * x_[j];
-      const std::int32_t c = column_slot_[j];
-      if (c < 0) continue;
-      const double* line = &kinv_[static_cast<std::size_t>(c) * cap_];
-      for (std::size_t r = 0; r < k; ++r) w[r] += g * line[r];
-    }
-    x_[n + i] = activity;
-    double norm = 1.0;
-    for (double v : w) norm += v * v;
-    weight_[n + i] = norm;
+    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)];
+         e < row_start_[static_cast<std::size_t>(i) + 1]; ++e)
+      activity += row_vals_[static_cast<std::size_t>(e)] *
+                  x_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
+    x_[u] = activity;
+    weight_[u] = loose_row_weight(i, w);
   }
 }
 
@@ -293,26 +282,10 @@ void DualSimplex::compute_dse_weights() {
     for (std::size_t r = 0; r < k; ++r) s += kinv_[c * cap_ + r] * kinv_[c * cap_ + r];
     weight_[static_cast<std::size_t>(basic_columns_[c])] = s;
   }
-  std::vector<double> w(k);
-  for (std::int32_t i = 0; i < m_; ++i) {
-    if (row_slot_[static_cast<std::size_t>(i)] >= 0) continue;
-    std::fill(w.begin(), w.end(), 0.0);
-    bool any = false;
-    for (std::int64_t e = row_start_[static_cast<std::size_t>(i)];
-         e < row_start_[static_cast<std::size_t>(i) + 1]; ++e) {
-      const std::int32_t c =
-          column_slot_[static_cast<std::size_t>(row_cols_[static_cast<std::size_t>(e)])];
-      if (c < 0) continue;
-      any = true;
-      const double g = row_vals_[static_cast<std::size_t>(e)];
-      const double* row = &kinv_[static_cast<std::size_t>(c) * cap_];
-      for (std::size_t r = 0; r < k; ++r) w[r] += g * row[r];
-    }
-    double s = 1.0;
-    if (any)
-      for (double v : w) s += v * v;
-    weight_[static_cast<std::size_t>(n_ + i)] = s;
-  }
+  std::vector<double> w;
+  for (std::int32_t i = 0; i < m_; ++i)
+    if (row_slot_[static_cast<std::size_t>(i)] < 0)
+      weight_[static_cast<std::size_t>(n_ + i)] = loose_row_weight(i, w);
 }
 
 void DualSimplex::make_dual_feasible() {

@@ -128,6 +128,9 @@ class DualSimplex {
   std::int32_t row_of_logical(std::int32_t v) const { return v - n_; }
 
   void build_column_form();  // col_* from row_* (m_ rows)
+  void size_for_rows();      // every per-variable and per-row array to n_ + m_ and m_
+  // DSE weight of the loose logical of row i (w: scratch).
+  double loose_row_weight(std::int32_t i, std::vector<double>& w) const;
   void reset_to_slack_basis();
   bool refactor(bool exact_weights);  // false if K is singular
   void compute_primal();
