@@ -179,14 +179,23 @@ bool can_speculate(const Backend& backend, const BetaSearchOptions& options) {
 }
 
 // The candidate of the final solve, and whether it is needed: a carried selection known optimal
-// at its own candidate needs none.
+// at its own beta needs none.
 std::int64_t final_index(const ProbeOutcome& best, std::int64_t hi) {
   return std::min<std::int64_t>(best.probe.reach, hi - 1);
 }
-bool final_needed(const ProbeOutcome& best, const std::vector<double>& candidates,
-                  std::int64_t index) {
-  return best.solution.status != SolveStatus::kOptimal ||
-         candidates[static_cast<std::size_t>(index)] != best.probe.beta;
+bool final_needed(const ProbeOutcome& best, double final_beta) {
+  return best.solution.status != SolveStatus::kOptimal || final_beta != best.probe.beta;
+}
+
+// The final solve: the optimum at `beta`, started from the carried selection.
+ProbeOutcome run_final(const Instance& raw, const FormulationOptions& base, Backend& backend,
+                       const SolverOptions& effort, const BetaSearchOptions& options,
+                       const Deadline& clock, const std::vector<ColumnIndex>& start, double beta,
+                       const std::atomic<bool>* interrupt) {
+  SolverOptions o = effort;
+  o.initial_solution = start;
+  o.interrupt = interrupt;
+  return run_probe(raw, base, beta, backend, o, options, clock);
 }
 
 // Starts the final solve at candidates[lo] (lo: the largest candidate known feasible) on a second
@@ -198,15 +207,12 @@ std::unique_ptr<SpeculativeFinal> speculate_final(const Instance& raw,
                                                   const std::vector<double>& candidates,
                                                   const Deadline& clock, const ProbeOutcome& best,
                                                   std::int64_t lo) {
-  if (!final_needed(best, candidates, lo)) return nullptr;
   const double beta = candidates[static_cast<std::size_t>(lo)];
-  SolverOptions final_options = effort;
-  final_options.initial_solution = best.solution.columns;
-  auto solve = [&raw, &base, &backend, final_options, &options, beta,
-                &clock](const std::atomic<bool>* cancel) {
-    SolverOptions o = final_options;
-    o.interrupt = cancel;
-    return run_probe(raw, base, beta, backend, o, options, clock);
+  if (!final_needed(best, beta)) return nullptr;
+  // The start is copied: the search may replace `best` while this thread runs.
+  auto solve = [&raw, &base, &backend, &effort, &options, &clock, start = best.solution.columns,
+                beta](const std::atomic<bool>* cancel) {
+    return run_final(raw, base, backend, effort, options, clock, start, beta, cancel);
   };
   return std::make_unique<SpeculativeFinal>(lo, best.solution.columns, solve);
 }
@@ -356,17 +362,15 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
     // a solution leaves the result at the probe's own beta and model.
     const double final_beta =
         carry ? candidates[static_cast<std::size_t>(final_index(*best, hi))] : best->probe.beta;
-    const bool needed =
-        best->solution.status != SolveStatus::kOptimal || final_beta != best->probe.beta;
+    const bool needed = final_needed(*best, final_beta);
     if (speculation &&
         !(needed && speculation->matches(final_index(*best, hi), best->solution.columns)))
       speculation.reset();  // cancelled: not the final solve the search needs
     if (needed && !clock.expired()) {
-      SolverOptions final_options = effort;
-      final_options.initial_solution = best->solution.columns;
       ProbeOutcome final =
           speculation ? speculation->take(solver_options.interrupt)
-                      : run_probe(raw, base, final_beta, backend, final_options, options, clock);
+                      : run_final(raw, base, backend, effort, options, clock,
+                                  best->solution.columns, final_beta, solver_options.interrupt);
       speculation.reset();
       result.probes.push_back(final.probe);
       if (final.solution.status == SolveStatus::kInfeasible)
