@@ -87,7 +87,7 @@ constexpr double kIntegralityTolerance = 1e-6;
 // Strong branching: at most this many unreliable candidates per node, stop after this many
 // without improvement, between these many dual simplex pivots per child (a tenth of the
 // columns, clamped: the view-planning models of 100-150 columns show a child's bound within a
-// few pivots or not at all, and 40 there cost 30 % more LP iterations per proof, while the
+// few pivots or not at all: 40 there cost 40 % more LP iterations per proof, while the
 // OR-Library models of thousands of columns need the 40); pseudocosts are reliable after this
 // many observations per direction (measured on view-planning and OR-Library instances).
 constexpr int kStrongBranchingCandidates = 8;
