@@ -543,13 +543,18 @@ void DualSimplex::kernel_replace_row(LpRow old_row, LpRow new_row) {
   const KernelRow rs = row_slot_[old_row];
   // v = g_new^T K^{-1} is rho_ (the leaving logical is new_row's).
   const double vr = rho_[rs];
+  // Slots below and above rs in two plain loops (the same operation per entry as one loop that
+  // skips rs, without a branch in it).
+  const auto slot = static_cast<std::size_t>(rs.value());
+  const auto k = static_cast<std::size_t>(kernel_size());
+  const double* rho = rho_.raw().data();
   for (KernelColumn c : column_slots()) {
-    const IndexedSpan<KernelRow, double> line = kinv_line(c);
-    const double f = line[rs] / vr;
+    double* line = kinv_line(c).data();
+    const double f = line[slot] / vr;
     if (f == 0.0) continue;
-    for (KernelRow r : row_slots())
-      if (r != rs) line[r] -= f * rho_[r];
-    line[rs] = f;
+    for (std::size_t r = 0; r < slot; ++r) line[r] -= f * rho[r];
+    for (std::size_t r = slot + 1; r < k; ++r) line[r] -= f * rho[r];
+    line[slot] = f;
   }
   tight_rows_[rs] = new_row;
   row_slot_[old_row] = kNoKernelRow;
