@@ -395,25 +395,36 @@ void DualSimplex::ftran_rows(const LpRowVector<double>& b, LpVariableVector<doub
       ws[c] = s;
     }
   } else {
+    // b on the tight rows gathered once, so that each line is a plain dot product.
+    tight_values_.resize(static_cast<std::size_t>(kernel_size()));
+    for (KernelRow r : row_slots())
+      tight_values_[static_cast<std::size_t>(r.value())] = b[tight_rows_[r]];
+    const double* bt = tight_values_.data();
+    const auto k = static_cast<std::size_t>(kernel_size());
     for (KernelColumn c : column_slots()) {
+      const double* line = kinv_line(c).data();
       double s = 0;
-      const IndexedSpan<KernelRow, const double> line = kinv_line(c);
-      for (KernelRow r : row_slots()) s += line[r] * b[tight_rows_[r]];
+      for (std::size_t r = 0; r < k; ++r) s += line[r] * bt[r];
       ws[c] = s;
     }
   }
   for (KernelColumn c : column_slots()) out[structural(basic_columns_[c])] = ws[c];
   const IndexedSpan<LpRow, double> out_logicals = logicals(out);  // the hottest loop: no n + i
-  for (LpRow i : rows())
-    if (!is_tight(i)) out_logicals[i] = -b[i];
+  // Only the logicals of rows that are not tight are written. The loops below run over every row
+  // and entry without asking (a branch per entry costs more than the writes), and the tight
+  // rows' entries, which the caller may hold, are put back after them.
+  tight_logicals_.clear();
+  for (KernelRow r : row_slots()) tight_logicals_.push_back(out_logicals[tight_rows_[r]]);
+  for (LpRow i : rows()) out_logicals[i] = -b[i];
   for (KernelColumn c : column_slots()) {
-    if (ws[c] == 0.0) continue;
+    const double w = ws[c];
+    if (w == 0.0) continue;
     const SparseLine<LpRow> column = column_entries(basic_columns_[c]);
-    for (std::size_t e = 0; e < column.size; ++e) {
-      const LpRow i = column.index[e];
-      if (!is_tight(i)) out_logicals[i] += column.value[e] * ws[c];
-    }
+    for (std::size_t e = 0; e < column.size; ++e)
+      out_logicals[column.index[e]] += column.value[e] * w;
   }
+  for (KernelRow r : row_slots())
+    out_logicals[tight_rows_[r]] = tight_logicals_[static_cast<std::size_t>(r.value())];
 }
 
 void DualSimplex::ftran_column(LpVariable entering) {

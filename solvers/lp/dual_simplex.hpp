@@ -225,6 +225,8 @@ class DualSimplex {
   IndexedVector<KernelRow, double> work_kernel_rows_;
   IndexedVector<KernelColumn, double> work_kernel_columns_;
   std::vector<std::pair<KernelRow, double>> support_;
+  std::vector<double> tight_values_;    // ftran_rows: b on the tight rows, by kernel row
+  std::vector<double> tight_logicals_;  // ftran_rows: the tight rows' entries of `out`, kept
   BreakpointQueue breakpoints_;
   std::vector<LpVariable> flipped_;
   std::int64_t total_iterations_ = 0;
