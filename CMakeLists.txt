@@ -58,6 +58,9 @@ find_package(PNG REQUIRED)
 find_package(embree 3 REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)
+# CaDiCaL (libcadical-dev ships a static library and its C++ header only).
+find_library(CADICAL_LIBRARY cadical REQUIRED)
+find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
 
 # Version and commit recorded in every output: the commit header is regenerated at every build
 # (cmake/git_commit.cmake), so it names the commit the binaries were built from.

@@ -18,6 +18,7 @@ struct PlanArgs {
   std::string mesh = "builtin:default";
   std::string out;
   std::string beta_probes = "carry";
+  std::string decider = "cdcl";
   std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol",
               visibility = "fast";
   std::string up = "+z", front;
@@ -54,7 +55,8 @@ void print_summary(const PlanResult& plan, const std::string& dir, std::ostream&
   if (plan.search) {
     const BetaSearchResult& b = *plan.search;
     out << "beta search " << beta_probe_order_name(b.order) << ": " << b.probes.size()
-        << " probes (" << b.backend_probes() << " by " << o.solver << ", " << b.heuristic_probes()
+        << " probes (" << b.backend_probes() << " by " << o.solver << ", " << b.cdcl_probes()
+        << " by cdcl, " << b.heuristic_probes()
         << " by the heuristic check), proofs: " << b.infeasibility_proofs() << " infeasible, "
         << b.optimality_proofs() << " optimal\n";
   }
@@ -95,7 +97,12 @@ void add_beta_flags(CLI::App& cmd, PlanArgs& args) {
       "--serial-probes", [&o](std::int64_t) { o.speculative_final = false; },
       "carry: solve the final optimum after the last back-end probe instead of beside "
       "it on a second core (same result)");
-  cmd.add_option("--solver", o.solver, "back end: exact, cbc, local-search, greedy, lp-ipopt")
+  cmd.add_option("--decider", args.decider,
+                 "carry, exact back end: who decides feasibility just above the largest known "
+                 "feasible beta: cdcl (CaDiCaL) or backend (same beta)")
+      ->check(CLI::IsMember(names_of(kBetaDeciderNames)))
+      ->capture_default_str();
+  cmd.add_option("--solver", o.solver, "back end: exact, cbc, cdcl, local-search, greedy, lp-ipopt")
       ->capture_default_str();
 }
 
@@ -191,6 +198,7 @@ PlanOptions plan_options(const PlanArgs& args) {
   options.beta = args.beta;
   options.presolve = !args.no_presolve;
   options.beta_probe_order = parse_choice("--beta-probes", args.beta_probes, kBetaProbeOrderNames);
+  options.decider = parse_choice("--decider", args.decider, kBetaDeciderNames);
   options.row_filter = parse_choice("--filter", args.filter, kRowFilterNames);
   options.beta_search = parse_choice("--beta-search", args.beta_search, kBetaSearchModeNames);
   options.planner = parse_choice("--planner", args.planner, kPlannerKindNames);

@@ -9,7 +9,7 @@ packages=(
   # libraries (see DEVELOPERS.md for what each is used for)
   coinor-libipopt-dev coinor-libcbc-dev libnlopt-cxx-dev libsuitesparse-dev libeigen3-dev
   liboctomap-dev libassimp-dev libgtest-dev libcli11-dev nlohmann-json3-dev libpng-dev
-  libembree-dev libstb-dev
+  libembree-dev libstb-dev libcadical-dev
   # the Python module (import osvp) and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest python3-yaml python3-scipy
   python3-pandas

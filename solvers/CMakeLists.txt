@@ -3,6 +3,7 @@ add_library(osvp_solvers STATIC
   backend.cpp
   branch_and_bound.cpp
   cbc_backend.cpp
+  cdcl_backend.cpp
   column_core.cpp
   core_pricing.cpp
   cover_moves.cpp
@@ -33,4 +34,6 @@ add_library(osvp_solvers STATIC
   symmetry.cpp
   solve_in_child.cpp
 )
-target_link_libraries(osvp_solvers PUBLIC osvp_formulations PRIVATE PkgConfig::CBC PkgConfig::IPOPT)
+target_link_libraries(osvp_solvers PUBLIC osvp_formulations PRIVATE PkgConfig::CBC PkgConfig::IPOPT
+                      ${CADICAL_LIBRARY})
+target_include_directories(osvp_solvers SYSTEM PRIVATE ${CADICAL_INCLUDE_DIR})

@@ -3,6 +3,7 @@
 #include "instances/base/error.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cbc_backend.hpp"
+#include "solvers/cdcl_backend.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 #include "solvers/lp/lp_ipopt.hpp"
@@ -28,6 +29,10 @@ const std::vector<Entry>& registry() {
        &make_one<BranchAndBoundBackend>},
       {{"cbc", "COIN-OR CBC through its library (reference exact solver)", true},
        &make_one<CbcBackend>},
+      {{"cdcl",
+        "CaDiCaL on a CNF encoding (proves feasibility and infeasibility; minimizes equal costs)",
+        true},
+       &make_one<CdclBackend>},
       {{"lp-ipopt",
         "LP relaxation by Ipopt, certified dual bound, threshold and randomized rounding", false},
        &make_one<LpIpoptBackend>},

@@ -257,6 +257,34 @@ TEST(BetaSearch, SpeculativeFinalGivesTheSameSearch) {
   }
 }
 
+// The decider (CDCL or the back end) changes who proves, not what: the same beta, the same
+// candidate proved infeasible above it and the same optimum; the CDCL decider does decide.
+TEST(BetaSearch, CdclDeciderGivesTheSameBetaAndOptimum) {
+  BranchAndBoundBackend exact;
+  int cdcl_decisions = 0;
+  for (std::uint64_t seed : {7, 11, 13}) {
+    const Instance raw = cap_instance_on(spiral_views(40), seed, 120);
+    for (int a : {2, 3, 4}) {
+      BetaSearchOptions by_backend{.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false};
+      by_backend.decider = BetaDecider::kBackend;
+      BetaSearchOptions by_cdcl = by_backend;
+      by_cdcl.decider = BetaDecider::kCdcl;
+      const BetaSearchResult one = search_beta(raw, alpha(a), exact, {}, by_backend);
+      const BetaSearchResult two = search_beta(raw, alpha(a), exact, {}, by_cdcl);
+      ASSERT_TRUE(one.found && two.found);
+      EXPECT_TRUE(one.decided && two.decided);
+      EXPECT_EQ(two.beta, one.beta);
+      EXPECT_EQ(two.next_candidate, one.next_candidate);
+      EXPECT_EQ(two.solution.status, SolveStatus::kOptimal);
+      EXPECT_EQ(two.solution.objective, one.solution.objective);
+      EXPECT_EQ(one.cdcl_probes(), 0);
+      EXPECT_EQ(two.decider, BetaDecider::kCdcl);
+      cdcl_decisions += two.cdcl_probes();
+    }
+  }
+  EXPECT_GE(cdcl_decisions, 9) << "every search should end with at least one CDCL decision";
+}
+
 TEST(BetaSearch, SelectionReachIsTheLargestCandidateBelowEveryThreshold) {
   // Four views on a line at 0, 1, 3, 7: d_min = 1, 1, 2, 4.
   const std::vector<Eigen::Vector3d> p{{0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {7, 0, 0}};

@@ -14,6 +14,7 @@
 #include "instances/base/deadline.hpp"
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
+#include "solvers/cdcl_backend.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 
@@ -225,6 +226,7 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
                   std::unique_ptr<SpeculativeFinal>& speculation) {
   LocalSearchBackend heuristic;
   GreedyBackend greedy;
+  CdclBackend cdcl;
   const bool exact = backend.is_exact();
   // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
   // candidates[hi] is infeasible (or hi = size); the heuristic failed at soft_hi (or soft_hi =
@@ -262,10 +264,17 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     // plain cover, which greedy decides at once, where the local search would spend its moves
     // making the cover cheaper, which no probe needs.
     Backend& check = t == 0 && raw.conflicts.empty() ? static_cast<Backend&>(greedy) : heuristic;
-    Backend& by = heuristic_step && exact ? check : backend;
-    if (heuristic_step && exact) probe_options.move_budget = options.heuristic_moves;
+    const BetaProbeMethod method = !exact           ? BetaProbeMethod::kBackend
+                                   : heuristic_step ? BetaProbeMethod::kHeuristic
+                                   : options.decider == BetaDecider::kCdcl
+                                       ? BetaProbeMethod::kCdcl
+                                       : BetaProbeMethod::kBackend;
+    Backend& by = method == BetaProbeMethod::kHeuristic ? check
+                  : method == BetaProbeMethod::kCdcl    ? static_cast<Backend&>(cdcl)
+                                                        : backend;
+    if (method == BetaProbeMethod::kHeuristic) probe_options.move_budget = options.heuristic_moves;
     ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
-    if (heuristic_step && exact) outcome.probe.method = BetaProbeMethod::kHeuristic;
+    outcome.probe.method = method;
     const SolveStatus status = outcome.solution.status;
     if (has_solution(status)) {
       take(std::move(outcome), t);
@@ -310,8 +319,15 @@ std::int32_t BetaSearchResult::backend_probes() const {
     return p.method == BetaProbeMethod::kBackend;
   }));
 }
+std::int32_t BetaSearchResult::cdcl_probes() const {
+  return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
+    return p.method == BetaProbeMethod::kCdcl;
+  }));
+}
 std::int32_t BetaSearchResult::heuristic_probes() const {
-  return static_cast<std::int32_t>(probes.size()) - backend_probes();
+  return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
+    return p.method == BetaProbeMethod::kHeuristic;
+  }));
 }
 std::int32_t BetaSearchResult::infeasibility_proofs() const {
   return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
@@ -343,6 +359,7 @@ BetaSearchResult search_beta(const Instance& raw, const FormulationOptions& base
   const bool carry = options.order == BetaProbeOrder::kCarry && !options.optimal_probes &&
                      (result.heuristic || options.heuristic_moves > 0);
   result.order = carry ? BetaProbeOrder::kCarry : BetaProbeOrder::kBisect;
+  result.decider = carry && !result.heuristic ? options.decider : BetaDecider::kBackend;
   if (carry)
     search_carry(raw, base, backend, effort, options, candidates, clock, result, best, hi,
                  speculation);
@@ -401,7 +418,9 @@ nlohmann::ordered_json beta_search_to_json(const BetaSearchResult& result, BetaS
   j["note"] = result.note;
   j["seconds"] = result.seconds;
   j["order"] = beta_probe_order_name(result.order);
+  j["decider"] = std::string(name_of(kBetaDeciderNames, result.decider));
   j["backend_probes"] = result.backend_probes();
+  j["cdcl_probes"] = result.cdcl_probes();
   j["heuristic_probes"] = result.heuristic_probes();
   j["infeasibility_proofs"] = result.infeasibility_proofs();
   j["optimality_proofs"] = result.optimality_proofs();

@@ -154,6 +154,7 @@ BetaSearchOptions beta_search_options(const PlanOptions& options, const Deadline
   bs.optimal_probes = options.optimal_probes;
   bs.order = options.beta_probe_order;
   bs.speculative_final = options.speculative_final;
+  bs.decider = options.decider;
   bs.total_time_limit_seconds = std::max(0.0, total.remaining());
   return bs;
 }

@@ -67,7 +67,8 @@ struct PlanOptions {
   BetaSearchMode beta_search = BetaSearchMode::kPaperGrid;
   bool optimal_probes = false;  // see BetaSearchOptions
   BetaProbeOrder beta_probe_order = BetaProbeOrder::kCarry;
-  bool speculative_final = true;  // see BetaSearchOptions
+  bool speculative_final = true;             // see BetaSearchOptions
+  BetaDecider decider = BetaDecider::kCdcl;  // see BetaSearchOptions
   // Solver.
   std::string solver = "exact";
   double time_limit_seconds = 60;  // per solve
