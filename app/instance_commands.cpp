@@ -182,7 +182,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
     std::uint64_t seed = 1;
     std::int64_t move_budget = -1;
     bool json = false, no_presolve = false;
-    int verbosity = 0;
+    int verbosity = 0, threads = 1;
     std::string beta_search = "none";
     double search_time_limit = std::numeric_limits<double>::infinity();
     FormulationFlags formulation;
@@ -201,6 +201,11 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
   cmd->add_option("--move-budget", args->move_budget,
                   "local-search: stop after this many moves (with a seed, the same bits on "
                   "every machine; --time-limit still applies)");
+  cmd->add_option("--threads", args->threads,
+                  "exact: threads of the search (2 or more split it into regions; the result "
+                  "is the same for any count above 1)")
+      ->check(CLI::Range(1, kMaxThreads))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "write the solution as JSON to this file");
   cmd->add_flag("--json", args->json, "print the solution as JSON instead of the summary");
   cmd->add_flag("-v,--verbose", args->verbosity, "progress on stderr (repeat for more)");
@@ -230,6 +235,7 @@ void add_solve_command(CLI::App& app, CommandContext& context) {
       options.time_limit_seconds = args->time_limit;
       options.seed = args->seed;
       options.move_budget = args->move_budget;
+      options.threads = args->threads;
       options.verbosity = args->verbosity;
       options.interrupt = &context.interrupted;
       const PresolvedSolve result =

@@ -19,6 +19,7 @@ add_library(osvp_solvers STATIC
   exact/row_independence_proof.cpp
   exact/search_outcome.cpp
   exact/search_statistics.cpp
+  exact/split_regions.cpp
   greedy.cpp
   independence_bound.cpp
   lp/covering_lp.cpp

@@ -4,6 +4,7 @@
 #include "solvers/exact/node_search.hpp"
 #include "solvers/exact/orbital_branching.hpp"
 #include "solvers/exact/row_independence_proof.hpp"
+#include "solvers/exact/split_regions.hpp"
 
 namespace osvp {
 
@@ -15,7 +16,9 @@ Solution BranchAndBoundBackend::solve(const Instance& model, const SolverOptions
   if (chain.regions.empty()) {
     SolverOptions rest = options;
     rest.time_limit_seconds = clock.remaining();
-    SearchResult result = NodeSearch(model, rest).run();
+    // Two or more threads: a first search, then its open nodes at once (split_regions.hpp).
+    const bool split = options.threads >= 2 && !options.stop_at_first_solution;
+    SearchResult result = split ? search_split(model, rest, clock) : NodeSearch(model, rest).run();
     write_statistics(result.statistics, rest.time_limit_seconds, LazyRowsKey::kReport,
                      result.solution);
     // Without regions the search ran with no orbital branching: 0 levels and 0 generators used,

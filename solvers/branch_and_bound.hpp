@@ -32,6 +32,9 @@
 //   triple covering has groups of order beyond 10^9, and without it stn81 was not proved in 30
 //   minutes (6.5 M nodes); with it, in seconds. A model without symmetry pays one colour refinement
 //   (at most a few milliseconds on the view-planning models, none of which has a symmetry).
+// - Threads: with options.threads >= 2 (the beta search's final optimum) a first search of
+//   kSplitAfterNodes nodes, then its open nodes searched at once (solvers/exact/split_regions.hpp),
+//   with the same bits for any count above 1.
 // - Status: optimal when the search closes (bound = incumbent up to integrality), infeasible
 //   when it closes without an incumbent, otherwise feasible/unknown with the best bound over
 //   open nodes and pruned leaves.

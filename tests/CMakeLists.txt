@@ -19,6 +19,7 @@ add_executable(osvp_tests
   dual_simplex_test.cpp
   exact_test.cpp
   cdcl_backend_test.cpp
+  split_regions_test.cpp
   domain_propagator_test.cpp
   search_outcome_test.cpp
   independence_bound_test.cpp

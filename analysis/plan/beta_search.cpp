@@ -193,6 +193,7 @@ ProbeOutcome run_final(const Instance& raw, const FormulationOptions& base, Back
                        const Deadline& clock, const std::vector<ColumnIndex>& start, double beta,
                        const std::atomic<bool>* interrupt) {
   SolverOptions o = effort;
+  o.threads = std::max(o.threads, options.final_threads);
   o.initial_solution = start;
   o.interrupt = interrupt;
   return run_probe(raw, base, beta, backend, o, options, clock);

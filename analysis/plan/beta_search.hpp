@@ -20,9 +20,9 @@
 //   candidate just above the largest known feasible one decided with a proof (by the CDCL back
 //   end or the search's back end: BetaDecider): a proof of infeasibility there ends the search,
 //   a solution moves it up by its reach. So the exact effort goes to one infeasibility proof
-//   (plus one per heuristic miss) and the final optimum, instead of to every probe. Those two solves are independent (the final one
-//   starts from the selection already in hand), so they run at once on two threads
-//   (speculative_final below).
+//   (plus one per heuristic miss) and the final optimum, instead of to every probe. Those two
+//   solves are independent (the final one starts from the selection already in hand), so they run
+//   at once on two threads (speculative_final below).
 // Both orders end with the optimum at the largest feasible candidate (started from the cheapest
 // selection known to be feasible there) and both give the same beta and optimum: every claim of
 // feasibility is a checked selection and every claim of infeasibility a proof of the back end
@@ -119,6 +119,11 @@ struct BetaSearchOptions {
   // feasible candidate (see BetaDecider). Both are proofs, so the beta is the same; the carried
   // selection may differ, and with it which of several optima the final solve returns.
   BetaDecider decider = BetaDecider::kCdcl;
+  // Threads of the final optimum (at least; the solver options may ask for more). The exact back
+  // end splits its proof into regions searched at once (solvers/exact/split_regions.hpp), with
+  // the same bits for any count above 1: 2 on every machine, so that a plan is the same
+  // everywhere (one core runs both threads in turn).
+  std::int32_t final_threads = 2;
 };
 
 struct BetaSearchResult {

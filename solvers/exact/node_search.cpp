@@ -31,6 +31,13 @@ NodeSearch::NodeSearch(const Instance& model, const SolverOptions& options,
       domains_(model, &lp_),
       pseudocosts_(model.num_columns()) {}
 
+NodeSearch::NodeSearch(const Instance& model, const SolverOptions& options, NodeSearchStart start)
+    : NodeSearch(model, options, std::move(start.root_fixings)) {
+  node_limit_ = start.node_limit;
+  root_heuristics_ = start.root_heuristics;
+  if (start.pseudocosts != nullptr) pseudocosts_ = *start.pseudocosts;
+}
+
 double NodeSearch::cutoff() const {
   if (!std::isfinite(incumbent_cost_)) return kLpInfinity;
   return integral_costs_
@@ -72,7 +79,8 @@ bool NodeSearch::fix_at_root() {
 bool NodeSearch::explore(std::vector<Node>& stack) {
   bool at_root = true;
   while (!stack.empty()) {
-    if (clock_.expired() || (options_.stop_at_first_solution && std::isfinite(incumbent_cost_)))
+    if (clock_.expired() || (options_.stop_at_first_solution && std::isfinite(incumbent_cost_)) ||
+        (node_limit_ >= 0 && statistics_.nodes >= node_limit_))
       return true;
     const Node node = stack.back();
     stack.pop_back();
@@ -171,10 +179,23 @@ bool NodeSearch::fix_by_reduced_costs(double bound) {
 void NodeSearch::run_heuristics(bool at_root, double bound) {
   offer_if_integral();
   if (at_root || statistics_.nodes % kRoundingPeriod == 0) round_lp_solution();
-  if (at_root) {
+  if (at_root && root_heuristics_) {
     dive_for_solution();
     improve_by_local_search_to(bound);
   }
+}
+
+std::vector<std::vector<Fixing>> NodeSearch::open_nodes(const std::vector<Node>& stack) const {
+  std::vector<std::vector<Fixing>> out;
+  const std::span<const Fixing> trail = domains_.trail();
+  for (const Node& node : stack) {
+    if (node.parent_bound >= cutoff()) continue;  // closed by its parent's bound
+    std::vector<Fixing> fixings(trail.begin(),
+                                trail.begin() + static_cast<std::ptrdiff_t>(node.trail_mark));
+    if (node.column) fixings.push_back({*node.column, node.value});
+    out.push_back(std::move(fixings));
+  }
+  return out;
 }
 
 SearchResult NodeSearch::finish(const std::vector<Node>& stack, bool stopped) {
@@ -198,6 +219,8 @@ SearchResult NodeSearch::finish(const std::vector<Node>& stack, bool stopped) {
   result.statistics.lazy_rows_added = lp_.lazy_rows_added();
   result.statistics.time_to_proof = closed ? clock_.elapsed() : -1.0;
   result.solution.seconds = clock_.elapsed();
+  if (stopped && !clock_.expired() && node_limit_ >= 0 && statistics_.nodes >= node_limit_)
+    result.open_nodes = open_nodes(stack);
   return result;
 }
 

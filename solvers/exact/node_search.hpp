@@ -42,6 +42,23 @@ inline constexpr double kIntegralityTolerance = 1e-6;
 struct SearchResult {
   Solution solution;
   SearchStatistics statistics;
+  // With a node limit that stopped the search: its open nodes, each as the fixings that define
+  // it (the search's trail at the node's parent plus the node's branching fixing). With the
+  // pruned nodes they partition the region's selections that could beat the incumbent.
+  std::vector<std::vector<Fixing>> open_nodes;
+};
+
+// How a search starts beyond the model and its options (the split regions of
+// solvers/exact/split_regions.hpp set all three).
+struct NodeSearchStart {
+  std::vector<Fixing> root_fixings;  // a region: columns fixed at the root
+  // Stop after this many nodes and return the open nodes (< 0: no limit).
+  std::int64_t node_limit = -1;
+  // Pseudocosts to start from (copied) instead of none.
+  const Pseudocosts* pseudocosts = nullptr;
+  // Diving and local search at the root; a region of a split starts from an incumbent that
+  // they would rarely improve, and each would pay for them.
+  bool root_heuristics = true;
 };
 
 class NodeSearch {
@@ -49,7 +66,10 @@ class NodeSearch {
   // `root_fixings`: columns fixed at the root (a region of the orbital branching).
   NodeSearch(const Instance& model, const SolverOptions& options,
              std::vector<Fixing> root_fixings = {});
+  NodeSearch(const Instance& model, const SolverOptions& options, NodeSearchStart start);
   SearchResult run();
+  // The pseudocosts learnt so far (after run(): those of the whole search).
+  [[nodiscard]] const Pseudocosts& pseudocosts() const { return pseudocosts_; }
 
  private:
   struct Node {
@@ -89,6 +109,7 @@ class NodeSearch {
   void offer_start_solutions();
   bool fix_at_root();
   bool explore(std::vector<Node>& stack);  // true when stopped before the tree closed
+  [[nodiscard]] std::vector<std::vector<Fixing>> open_nodes(const std::vector<Node>& stack) const;
   Evaluation evaluate(const Node& node, bool at_root);
   LpStatus solve_node_lp(const Node& node, bool at_root, double& bound);
   bool fix_by_reduced_costs(double bound);
@@ -115,6 +136,8 @@ class NodeSearch {
   const Instance& model_;
   const SolverOptions& options_;
   std::vector<Fixing> root_fixings_;
+  std::int64_t node_limit_ = -1;
+  bool root_heuristics_ = true;
   Deadline clock_;
   std::int32_t n_;
   bool integral_costs_;

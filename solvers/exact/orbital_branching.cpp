@@ -4,11 +4,8 @@
 #include <limits>
 #include <optional>
 
-#include "instances/selection_check.hpp"
-#include "solvers/cover_state.hpp"
 #include "solvers/exact/node_search.hpp"
 #include "solvers/exact/search_outcome.hpp"
-#include "solvers/greedy.hpp"
 #include "solvers/symmetry.hpp"
 
 namespace osvp {
@@ -126,28 +123,6 @@ struct RegionsState {
   std::string message;  // the first reason a region (or the loop) stopped
   SearchStatistics statistics;
 };
-
-// An incumbent before any region, so that a time limit still returns one: the caller's start
-// solution when it is feasible, else greedy.
-void start_incumbent(const Instance& model, const SolverOptions& options, const Deadline& clock,
-                     SearchOutcome& incumbent) {
-  if (options.initial_solution) {
-    if (const std::optional<double> cost = cost_if_feasible(model, *options.initial_solution)) {
-      incumbent.columns = *options.initial_solution;
-      std::sort(incumbent.columns.begin(), incumbent.columns.end());
-      incumbent.objective = *cost;
-      incumbent.has_selection = true;
-      return;
-    }
-  }
-  CoverState state(model);
-  const GreedyResult g = complete_greedily(state, &clock);
-  if (g.feasible) {
-    incumbent.columns = g.columns;
-    incumbent.objective = g.cost;
-    incumbent.has_selection = true;
-  }
-}
 
 // Solves one region from the incumbent and folds its result into `state`.
 void solve_region(const Instance& model, const SolverOptions& options, const OrbitalRegion& region,
