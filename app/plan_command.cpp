@@ -18,7 +18,7 @@ struct PlanArgs {
   std::string mesh = "builtin:default";
   std::string out;
   std::string beta_probes = "carry";
-  std::string decider = "cdcl";
+  std::string decider = "alternate";
   std::string filter = "paper", beta_search = "grid", planner = "ours", edge_model = "protocol",
               visibility = "fast";
   std::string up = "+z", front;
@@ -55,8 +55,8 @@ void print_summary(const PlanResult& plan, const std::string& dir, std::ostream&
   if (plan.search) {
     const BetaSearchResult& b = *plan.search;
     out << "beta search " << beta_probe_order_name(b.order) << ": " << b.probes.size()
-        << " probes (" << b.backend_probes() << " by " << o.solver << ", " << b.cdcl_probes()
-        << " by cdcl, " << b.heuristic_probes()
+        << " probes (" << b.backend_probes() << " by " << o.solver << ", " << b.decider_probes()
+        << " by the decider, " << b.heuristic_probes()
         << " by the heuristic check), proofs: " << b.infeasibility_proofs() << " infeasible, "
         << b.optimality_proofs() << " optimal\n";
   }
@@ -99,7 +99,8 @@ void add_beta_flags(CLI::App& cmd, PlanArgs& args) {
       "it on a second core (same result)");
   cmd.add_option("--decider", args.decider,
                  "carry, exact back end: who decides feasibility just above the largest known "
-                 "feasible beta: cdcl (CaDiCaL) or backend (same beta)")
+                 "feasible beta: alternate (CDCL and branch-and-bound in turns), cdcl (CaDiCaL) "
+                 "or backend (same beta)")
       ->check(CLI::IsMember(names_of(kBetaDeciderNames)))
       ->capture_default_str();
   cmd.add_option("--solver", o.solver, "back end: exact, cbc, cdcl, local-search, greedy, lp-ipopt")

@@ -20,6 +20,7 @@ add_library(osvp_solvers STATIC
   exact/search_outcome.cpp
   exact/search_statistics.cpp
   exact/split_regions.cpp
+  feasibility_decision.cpp
   greedy.cpp
   independence_bound.cpp
   lp/covering_lp.cpp

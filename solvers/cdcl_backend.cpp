@@ -36,16 +36,28 @@ class Formula {
     next_variable_ = model.num_columns() + 1;
     for (ColumnIndex j : model.fixed_columns) clause({literal(j)});
     for (const ConflictPair& c : model.conflicts) clause({-literal(c.first), -literal(c.second)});
-    for (RowIndex i(0); i < RowIndex(model.num_rows()); ++i) add_row(i);
+    // A large model's counters take a while to build: the clock is looked at between rows, and
+    // a formula left incomplete is never solved.
+    for (RowIndex i(0); i < RowIndex(model.num_rows()); ++i) {
+      if (clock.expired()) return;
+      add_row(i);
+    }
+    complete_ = true;
     solver_.connect_terminator(&terminator_);
   }
-  ~Formula() { solver_.disconnect_terminator(); }
+  ~Formula() {
+    if (complete_) solver_.disconnect_terminator();
+  }
   Formula(const Formula&) = delete;
   Formula& operator=(const Formula&) = delete;
 
-  // Solves under `assumption` (0: none).
-  Verdict solve(int assumption = 0) {
+  // Solves under `assumption` (0: none), within `conflicts` more conflicts (< 0: no limit).
+  Verdict solve(int assumption = 0, std::int64_t conflicts = -1) {
+    if (!complete_) return Verdict::kUnknown;
     if (assumption != 0) solver_.assume(assumption);
+    if (conflicts >= 0)
+      solver_.limit("conflicts", static_cast<int>(std::min<std::int64_t>(
+                                     conflicts, std::numeric_limits<int>::max())));
     const int answer = solver_.solve();
     return answer == 10   ? Verdict::kSatisfiable
            : answer == 20 ? Verdict::kUnsatisfiable
@@ -76,6 +88,7 @@ class Formula {
   CaDiCaL::Solver solver_;
   DeadlineTerminator terminator_;
   int next_variable_ = 1;
+  bool complete_ = false;  // every row is in the formula
 };
 
 // At least d of the row's columns: the sequential counter of the header, r_{t,e} for e <= d.
@@ -183,6 +196,29 @@ void minimize(Formula& formula, const Instance& model, const Deadline& clock,
 }
 
 }  // namespace
+
+struct CdclDecision::Impl {
+  Impl(const Instance& m, const Deadline& clock) : model(m), formula(m, clock) {}
+  const Instance& model;
+  Formula formula;
+  std::vector<ColumnIndex> selection;
+};
+
+CdclDecision::CdclDecision(const Instance& model, const Deadline& clock)
+    : impl_(std::make_unique<Impl>(model, clock)) {}
+CdclDecision::~CdclDecision() = default;
+
+CdclDecision::Answer CdclDecision::solve(std::int64_t conflicts) {
+  const Verdict v = impl_->formula.solve(0, conflicts);
+  if (v == Verdict::kUnsatisfiable) return Answer::kInfeasible;
+  if (v == Verdict::kUnknown) return Answer::kUndecided;
+  impl_->selection = without_redundant(impl_->model, impl_->formula.selection());
+  return Answer::kFeasible;
+}
+
+std::vector<ColumnIndex> CdclDecision::selection() const {
+  return impl_->selection;
+}
 
 Solution CdclBackend::solve(const Instance& model, const SolverOptions& options) {
   const Deadline clock(options.time_limit_seconds, options.interrupt);

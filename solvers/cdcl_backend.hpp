@@ -29,6 +29,10 @@
 // within milliseconds; a stop without an answer is "unknown", never "infeasible".
 #pragma once
 
+#include <memory>
+#include <vector>
+
+#include "instances/base/deadline.hpp"
 #include "solvers/backend.hpp"
 
 namespace osvp {
@@ -40,6 +44,26 @@ class CdclBackend final : public Backend {
   // Every solve builds its own solver: nothing is kept in the object.
   [[nodiscard]] bool concurrent_solves() const override { return true; }
   Solution solve(const Instance& model, const SolverOptions& options) override;
+};
+
+// One model's formula solved in steps, each resuming with the clauses learnt so far: the CDCL
+// half of the alternating feasibility decision (solvers/feasibility_decision.hpp). Budgets count
+// conflicts, so the answers are the same bits on every run; the clock only stops a step early.
+class CdclDecision {
+ public:
+  enum class Answer { kFeasible, kInfeasible, kUndecided };
+  CdclDecision(const Instance& model, const Deadline& clock);
+  ~CdclDecision();
+  CdclDecision(const CdclDecision&) = delete;
+  CdclDecision& operator=(const CdclDecision&) = delete;
+  // At most `conflicts` more conflicts (< 0: no limit); kUndecided at that limit or the clock.
+  Answer solve(std::int64_t conflicts);
+  // After kFeasible: the assignment's selection without redundant columns, sorted.
+  [[nodiscard]] std::vector<ColumnIndex> selection() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // The minimization's counter is built only below this many counter variables (n x k).

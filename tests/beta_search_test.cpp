@@ -257,32 +257,35 @@ TEST(BetaSearch, SpeculativeFinalGivesTheSameSearch) {
   }
 }
 
-// The decider (CDCL or the back end) changes who proves, not what: the same beta, the same
-// candidate proved infeasible above it and the same optimum; the CDCL decider does decide.
-TEST(BetaSearch, CdclDeciderGivesTheSameBetaAndOptimum) {
+// The decider (alternating, CDCL alone or the back end) changes who proves, not what: the same
+// beta, the same candidate proved infeasible above it and the same optimum; the deciders do
+// decide.
+TEST(BetaSearch, DecidersGiveTheSameBetaAndOptimum) {
   BranchAndBoundBackend exact;
-  int cdcl_decisions = 0;
+  int decisions = 0;
   for (std::uint64_t seed : {7, 11, 13}) {
     const Instance raw = cap_instance_on(spiral_views(40), seed, 120);
     for (int a : {2, 3, 4}) {
       BetaSearchOptions by_backend{.mode = BetaSearchMode::kPaperGrid, .optimal_probes = false};
       by_backend.decider = BetaDecider::kBackend;
-      BetaSearchOptions by_cdcl = by_backend;
-      by_cdcl.decider = BetaDecider::kCdcl;
       const BetaSearchResult one = search_beta(raw, alpha(a), exact, {}, by_backend);
-      const BetaSearchResult two = search_beta(raw, alpha(a), exact, {}, by_cdcl);
-      ASSERT_TRUE(one.found && two.found);
-      EXPECT_TRUE(one.decided && two.decided);
-      EXPECT_EQ(two.beta, one.beta);
-      EXPECT_EQ(two.next_candidate, one.next_candidate);
-      EXPECT_EQ(two.solution.status, SolveStatus::kOptimal);
-      EXPECT_EQ(two.solution.objective, one.solution.objective);
-      EXPECT_EQ(one.cdcl_probes(), 0);
-      EXPECT_EQ(two.decider, BetaDecider::kCdcl);
-      cdcl_decisions += two.cdcl_probes();
+      ASSERT_TRUE(one.found && one.decided);
+      EXPECT_EQ(one.decider_probes(), 0);
+      for (BetaDecider d : {BetaDecider::kAlternate, BetaDecider::kCdcl}) {
+        BetaSearchOptions by = by_backend;
+        by.decider = d;
+        const BetaSearchResult two = search_beta(raw, alpha(a), exact, {}, by);
+        ASSERT_TRUE(two.found && two.decided);
+        EXPECT_EQ(two.beta, one.beta);
+        EXPECT_EQ(two.next_candidate, one.next_candidate);
+        EXPECT_EQ(two.solution.status, SolveStatus::kOptimal);
+        EXPECT_EQ(two.solution.objective, one.solution.objective);
+        EXPECT_EQ(two.decider, d);
+        decisions += two.decider_probes();
+      }
     }
   }
-  EXPECT_GE(cdcl_decisions, 9) << "every search should end with at least one CDCL decision";
+  EXPECT_GE(decisions, 18) << "every search should end with at least one decision";
 }
 
 TEST(BetaSearch, SelectionReachIsTheLargestCandidateBelowEveryThreshold) {

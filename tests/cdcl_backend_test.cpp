@@ -8,6 +8,7 @@
 #include "instances/formats/instance_io.hpp"
 #include "solvers/branch_and_bound.hpp"
 #include "solvers/cdcl_backend.hpp"
+#include "solvers/feasibility_decision.hpp"
 #include "tests/test_support.hpp"
 
 namespace osvp {
@@ -130,6 +131,47 @@ TEST(Cdcl, TimeLimitAndInterruptGiveUnknown) {
   const Solution b = solve_checked(cdcl, hard, interrupted);
   EXPECT_EQ(b.status, SolveStatus::kUnknown);
   EXPECT_EQ(b.message, "interrupted without a solution");
+}
+
+// The alternating decider: the same answers as branch-and-bound, a checked selection when
+// feasible, and both halves get to decide.
+TEST(FeasibilityDecider, AgreesWithBranchAndBoundAndUsesBothHalves) {
+  FeasibilityDecider decider;
+  BranchAndBoundBackend exact;
+  int feasible = 0, infeasible = 0;
+  SolverOptions decide;
+  decide.stop_at_first_solution = true;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Instance in = testing::random_instance(3000 + seed, {.rows = 150,
+                                                               .columns = 30,
+                                                               .density = 0.3,
+                                                               .max_demand = seed % 2 ? 2 : 3,
+                                                               .conflicts = seed % 2 ? 8 : 40});
+    const Solution a = solve_checked(decider, in, decide);
+    const Solution b = solve_checked(exact, in, {});
+    if (b.status == SolveStatus::kInfeasible) {
+      EXPECT_EQ(a.status, SolveStatus::kInfeasible) << "seed " << seed;
+      ++infeasible;
+    } else {
+      EXPECT_EQ(a.status, SolveStatus::kFeasible) << "seed " << seed;
+      ++feasible;
+    }
+  }
+  EXPECT_GE(feasible, 5);
+  EXPECT_GE(infeasible, 5);
+  // 13 pigeons in 12 holes: CDCL alone does not finish in a second (TimeLimitAndInterrupt...
+  // above), the LP bound of branch-and-bound proves it at once (13 pigeons > 12 hole cliques).
+  const Solution p = solve_checked(decider, pigeonhole(13, 12), decide);
+  EXPECT_EQ(p.status, SolveStatus::kInfeasible);
+  ASSERT_EQ(p.options.size(), 1u);
+  EXPECT_EQ(p.options[0].second, "branch-and-bound");
+  const Solution q = solve_checked(decider, pigeonhole(5, 4), decide);
+  EXPECT_EQ(q.status, SolveStatus::kInfeasible);
+  EXPECT_EQ(q.options[0].second, "cdcl");
+  std::atomic<bool> stop{true};
+  SolverOptions interrupted = decide;
+  interrupted.interrupt = &stop;
+  EXPECT_EQ(solve_checked(decider, pigeonhole(13, 12), interrupted).status, SolveStatus::kUnknown);
 }
 
 }  // namespace

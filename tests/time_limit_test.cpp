@@ -210,9 +210,9 @@ TEST(TimeLimit, BetaSearchStopsBothThreadsWhenInterrupted) {
   EXPECT_TRUE(!r.decided || r.solution.status != SolveStatus::kOptimal)
       << "the instance is too easy to test an interrupt";
   // The heuristic checks found a feasible beta before the interrupt, so the back end's probe
-  // had a speculative final solve beside it (the decision is the CDCL decider's, the default).
+  // had a speculative final solve beside it (the decision is the decider's, the default).
   ASSERT_TRUE(r.found);
-  EXPECT_GE(r.cdcl_probes(), 1);
+  EXPECT_GE(r.decider_probes(), 1);
   const Verdict v = check_solution(r.model.model, r.solution);
   EXPECT_TRUE(v.ok) << v.problem;
 }

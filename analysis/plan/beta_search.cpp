@@ -15,6 +15,7 @@
 #include "instances/base/error.hpp"
 #include "instances/base/number_format.hpp"
 #include "solvers/cdcl_backend.hpp"
+#include "solvers/feasibility_decision.hpp"
 #include "solvers/greedy.hpp"
 #include "solvers/local_search.hpp"
 
@@ -228,6 +229,9 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
   LocalSearchBackend heuristic;
   GreedyBackend greedy;
   CdclBackend cdcl;
+  FeasibilityDecider alternate;
+  Backend& decider = options.decider == BetaDecider::kCdcl ? static_cast<Backend&>(cdcl)
+                                                           : static_cast<Backend&>(alternate);
   const bool exact = backend.is_exact();
   // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
   // candidates[hi] is infeasible (or hi = size); the heuristic failed at soft_hi (or soft_hi =
@@ -267,11 +271,11 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     Backend& check = t == 0 && raw.conflicts.empty() ? static_cast<Backend&>(greedy) : heuristic;
     const BetaProbeMethod method = !exact           ? BetaProbeMethod::kBackend
                                    : heuristic_step ? BetaProbeMethod::kHeuristic
-                                   : options.decider == BetaDecider::kCdcl
-                                       ? BetaProbeMethod::kCdcl
+                                   : options.decider != BetaDecider::kBackend
+                                       ? BetaProbeMethod::kDecider
                                        : BetaProbeMethod::kBackend;
     Backend& by = method == BetaProbeMethod::kHeuristic ? check
-                  : method == BetaProbeMethod::kCdcl    ? static_cast<Backend&>(cdcl)
+                  : method == BetaProbeMethod::kDecider ? decider
                                                         : backend;
     if (method == BetaProbeMethod::kHeuristic) probe_options.move_budget = options.heuristic_moves;
     ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
@@ -320,9 +324,9 @@ std::int32_t BetaSearchResult::backend_probes() const {
     return p.method == BetaProbeMethod::kBackend;
   }));
 }
-std::int32_t BetaSearchResult::cdcl_probes() const {
+std::int32_t BetaSearchResult::decider_probes() const {
   return static_cast<std::int32_t>(std::count_if(probes.begin(), probes.end(), [](const auto& p) {
-    return p.method == BetaProbeMethod::kCdcl;
+    return p.method == BetaProbeMethod::kDecider;
   }));
 }
 std::int32_t BetaSearchResult::heuristic_probes() const {
@@ -421,7 +425,7 @@ nlohmann::ordered_json beta_search_to_json(const BetaSearchResult& result, BetaS
   j["order"] = beta_probe_order_name(result.order);
   j["decider"] = std::string(name_of(kBetaDeciderNames, result.decider));
   j["backend_probes"] = result.backend_probes();
-  j["cdcl_probes"] = result.cdcl_probes();
+  j["decider_probes"] = result.decider_probes();
   j["heuristic_probes"] = result.heuristic_probes();
   j["infeasibility_proofs"] = result.infeasibility_proofs();
   j["optimality_proofs"] = result.optimality_proofs();

@@ -17,8 +17,8 @@
 //   such candidate at once. Probes first run a cheap heuristic (local search with
 //   heuristic_moves moves, checked like every solution) in a bisection between the largest
 //   candidate known feasible and the smallest where the heuristic failed; only then is the one
-//   candidate just above the largest known feasible one decided with a proof (by the CDCL back
-//   end or the search's back end: BetaDecider): a proof of infeasibility there ends the search,
+//   candidate just above the largest known feasible one decided with a proof (by the decider of
+//   BetaDecider, or the search's back end): a proof of infeasibility there ends the search,
 //   a solution moves it up by its reach. So the exact effort goes to one infeasibility proof
 //   (plus one per heuristic miss) and the final optimum, instead of to every probe. Those two
 //   solves are independent (the final one starts from the selection already in hand), so they run
@@ -62,23 +62,26 @@ std::optional<BetaProbeOrder> beta_probe_order_from_name(const std::string& name
 enum class BetaProbeMethod {
   kBackend,    // the back end of the search
   kHeuristic,  // the carry order's heuristic feasibility check (local search)
-  kCdcl,       // the carry order's decision by the CDCL back end (BetaDecider::kCdcl)
+  kDecider,    // the carry order's decider (BetaDecider::kAlternate or kCdcl)
 };
 inline constexpr EnumNames<BetaProbeMethod, 3> kBetaProbeMethodNames{
     {{BetaProbeMethod::kBackend, "backend"},
      {BetaProbeMethod::kHeuristic, "heuristic"},
-     {BetaProbeMethod::kCdcl, "cdcl"}}};
+     {BetaProbeMethod::kDecider, "decider"}}};
 
 // Carry order with an exact back end: who decides the candidate just above the largest known
 // feasible one (a feasibility question, usually answered "infeasible"). The final optimum is
 // always the back end's. Table order is the command line's (the default first).
 enum class BetaDecider {
-  kCdcl,     // the CDCL back end (solvers/cdcl_backend.hpp): clause learning proves these
-             // infeasibilities 2-4x faster than LP-based branch-and-bound on the public meshes
-  kBackend,  // the back end of the search
+  kAlternate,  // CDCL and branch-and-bound alternating on growing budgets
+               // (solvers/feasibility_decision.hpp): the faster of the two on each probe
+  kCdcl,       // the CDCL back end alone (solvers/cdcl_backend.hpp)
+  kBackend,    // the back end of the search
 };
-inline constexpr EnumNames<BetaDecider, 2> kBetaDeciderNames{
-    {{BetaDecider::kCdcl, "cdcl"}, {BetaDecider::kBackend, "backend"}}};
+inline constexpr EnumNames<BetaDecider, 3> kBetaDeciderNames{
+    {{BetaDecider::kAlternate, "alternate"},
+     {BetaDecider::kCdcl, "cdcl"},
+     {BetaDecider::kBackend, "backend"}}};
 
 struct BetaProbe {
   double beta = 0;
@@ -118,7 +121,7 @@ struct BetaSearchOptions {
   // Carry order with an exact back end: who decides feasibility just above the largest known
   // feasible candidate (see BetaDecider). Both are proofs, so the beta is the same; the carried
   // selection may differ, and with it which of several optima the final solve returns.
-  BetaDecider decider = BetaDecider::kCdcl;
+  BetaDecider decider = BetaDecider::kAlternate;
   // Threads of the final optimum (at least; the solver options may ask for more). The exact back
   // end splits its proof into regions searched at once (solvers/exact/split_regions.hpp), with
   // the same bits for any count above 1: 2 on every machine, so that a plan is the same
@@ -136,14 +139,14 @@ struct BetaSearchResult {
   bool decided = true;     // every probe that steered the search was proved (no unknowns)
   bool heuristic = false;  // the back end cannot prove infeasibility
   BetaProbeOrder order = BetaProbeOrder::kBisect;  // the order that ran
-  BetaDecider decider = BetaDecider::kBackend;     // who decided (kCdcl: carry, exact back end)
+  BetaDecider decider = BetaDecider::kBackend;  // who decided (the option: carry, exact back end)
   std::string note;
   double seconds = 0;
 
-  // Probes by the back end, by the CDCL decider and by the heuristic check; proofs: probes
-  // proved infeasible (by the back end, the CDCL decider or presolve) and proved optimal.
+  // Probes by the back end, by the decider and by the heuristic check; proofs: probes proved
+  // infeasible (by the back end, the decider or presolve) and proved optimal.
   [[nodiscard]] std::int32_t backend_probes() const;
-  [[nodiscard]] std::int32_t cdcl_probes() const;
+  [[nodiscard]] std::int32_t decider_probes() const;
   [[nodiscard]] std::int32_t heuristic_probes() const;
   [[nodiscard]] std::int32_t infeasibility_proofs() const;
   [[nodiscard]] std::int32_t optimality_proofs() const;

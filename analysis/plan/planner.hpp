@@ -68,7 +68,7 @@ struct PlanOptions {
   bool optimal_probes = false;  // see BetaSearchOptions
   BetaProbeOrder beta_probe_order = BetaProbeOrder::kCarry;
   bool speculative_final = true;             // see BetaSearchOptions
-  BetaDecider decider = BetaDecider::kCdcl;  // see BetaSearchOptions
+  BetaDecider decider = BetaDecider::kAlternate;  // see BetaSearchOptions
   // Solver.
   std::string solver = "exact";
   double time_limit_seconds = 60;  // per solve
