@@ -219,19 +219,51 @@ std::unique_ptr<SpeculativeFinal> speculate_final(const Instance& raw,
   return std::make_unique<SpeculativeFinal>(lo, best.solution.columns, solve);
 }
 
-// The carry order (header): heuristic bisection, reach jumps, the back end just above the
-// largest known feasible candidate.
+// Who probes a candidate of the carry order: the heuristic check while the bisection runs (greedy
+// for candidate 0 of a model without conflicts of its own: a plain cover, which greedy decides
+// at once, where the local search would spend its moves making the cover cheaper, which no probe
+// needs), then the decider of BetaDecider or the search's back end, with a proof. A heuristic
+// back end probes every candidate itself.
+class CarryProbers {
+ public:
+  CarryProbers(Backend& backend, const BetaSearchOptions& options)
+      : backend_(backend), options_(options), exact_(backend.is_exact()) {}
+  [[nodiscard]] BetaProbeMethod method(bool heuristic_step) const {
+    if (!exact_) return BetaProbeMethod::kBackend;
+    if (heuristic_step) return BetaProbeMethod::kHeuristic;
+    return options_.decider == BetaDecider::kBackend ? BetaProbeMethod::kBackend
+                                                     : BetaProbeMethod::kDecider;
+  }
+  Backend& prober(BetaProbeMethod method, bool plain_cover) {
+    switch (method) {
+      case BetaProbeMethod::kHeuristic:
+        return plain_cover ? static_cast<Backend&>(greedy_) : heuristic_;
+      case BetaProbeMethod::kDecider:
+        return options_.decider == BetaDecider::kCdcl ? static_cast<Backend&>(cdcl_) : alternate_;
+      case BetaProbeMethod::kBackend:
+        break;
+    }
+    return backend_;
+  }
+
+ private:
+  Backend& backend_;
+  const BetaSearchOptions& options_;
+  bool exact_;
+  LocalSearchBackend heuristic_;
+  GreedyBackend greedy_;
+  CdclBackend cdcl_;
+  FeasibilityDecider alternate_;
+};
+
+// The carry order (header): heuristic bisection, reach jumps, a proof just above the largest
+// known feasible candidate.
 void search_carry(const Instance& raw, const FormulationOptions& base, Backend& backend,
                   const SolverOptions& solver_options, const BetaSearchOptions& options,
                   const std::vector<double>& candidates, const Deadline& clock,
                   BetaSearchResult& result, std::optional<ProbeOutcome>& best, std::int64_t& hi,
                   std::unique_ptr<SpeculativeFinal>& speculation) {
-  LocalSearchBackend heuristic;
-  GreedyBackend greedy;
-  CdclBackend cdcl;
-  FeasibilityDecider alternate;
-  Backend& decider = options.decider == BetaDecider::kCdcl ? static_cast<Backend&>(cdcl)
-                                                           : static_cast<Backend&>(alternate);
+  CarryProbers probers(backend, options);
   const bool exact = backend.is_exact();
   // Invariants: candidates[lo] is feasible (best holds a selection feasible there, or lo = -1);
   // candidates[hi] is infeasible (or hi = size); the heuristic failed at soft_hi (or soft_hi =
@@ -265,18 +297,9 @@ void search_carry(const Instance& raw, const FormulationOptions& base, Backend& 
     if (!heuristic_step && lo >= 0 && best && can_speculate(backend, options))
       speculation = speculate_final(raw, base, backend, solver_options, options, candidates, clock,
                                     *best, lo);
-    // Candidate 0 adds no distance constraints: without conflicts of its own the model is a
-    // plain cover, which greedy decides at once, where the local search would spend its moves
-    // making the cover cheaper, which no probe needs.
-    Backend& check = t == 0 && raw.conflicts.empty() ? static_cast<Backend&>(greedy) : heuristic;
-    const BetaProbeMethod method = !exact           ? BetaProbeMethod::kBackend
-                                   : heuristic_step ? BetaProbeMethod::kHeuristic
-                                   : options.decider != BetaDecider::kBackend
-                                       ? BetaProbeMethod::kDecider
-                                       : BetaProbeMethod::kBackend;
-    Backend& by = method == BetaProbeMethod::kHeuristic ? check
-                  : method == BetaProbeMethod::kDecider ? decider
-                                                        : backend;
+    // Candidate 0 adds no distance constraints (CarryProbers).
+    const BetaProbeMethod method = probers.method(heuristic_step);
+    Backend& by = probers.prober(method, t == 0 && raw.conflicts.empty());
     if (method == BetaProbeMethod::kHeuristic) probe_options.move_budget = options.heuristic_moves;
     ProbeOutcome outcome = run_probe(raw, base, beta, by, probe_options, options, clock);
     outcome.probe.method = method;
