@@ -18,8 +18,9 @@
 // Why: the beta search's hard probes ask only whether a candidate beta is feasible, and most are
 // infeasible. Clause learning proves those from the conflicts between the rows' counters, where
 // LP-based branch-and-bound must first close a large LP gap (on the view-planning models the LP
-// bound is 15-20 percent below the optimum). The minimization is for small models; the LP bound
-// of branch-and-bound is the better tool for optimality proofs.
+// bound is 15-20 percent below the optimum). The minimization is for small models: a global
+// cardinality bound is what clause learning handles worst, and the LP bound of branch-and-bound
+// is the better tool for optimality proofs.
 //
 // Costs: the formula has n + sum over rows of demand d > 1 of (row length x d) variables and
 // about twice as many clauses; the minimization counter adds n x k. A model whose counters would

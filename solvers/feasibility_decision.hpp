@@ -6,11 +6,11 @@
 // search (solvers/exact/node_search.hpp, stopped at its first solution; restarted each round)
 // for kDecisionNodes x 4^r nodes. The first answer ends it: a selection (checked by the caller
 // like every solution) or a proof of infeasibility.
-// Why: neither method is the faster on every model. On the beta search's decisions of the public
-// meshes clause learning proves most infeasibilities 2-4 times faster, but on some (knot2 alpha 6
-// at beta 1.3) it takes twice as long as branch-and-bound, and it finds feasible selections that
-// the heuristic check missed far more slowly (knot1 alpha 4 at beta 1.9: 3 s). Alternating costs
-// at most about twice the faster method's time plus the other's share, whichever it is.
+// Why: neither method is the faster on every model. Clause learning proves most of the beta
+// search's infeasibilities faster, but not all of them, and it is slow to find the feasible
+// selections that the heuristic check missed, where branch-and-bound's LP guides it. Alternating
+// costs at most about twice the faster method's time plus the other's share, whichever it is
+// (measurements: docs/cli.md, "Exact proofs").
 // Determinism: budgets count conflicts and nodes, never seconds, so the answer and the
 // selection are the same bits on every run; the time limit and the interrupt only stop it
 // ("unknown", never "infeasible").
