@@ -25,4 +25,10 @@ std::optional<double> cost_if_feasible(const Instance& model,
   return cost;
 }
 
+double selection_cost(const Instance& model, std::span<const ColumnIndex> columns) {
+  double cost = 0;
+  for (ColumnIndex j : columns) cost += model.cost[j];
+  return cost;
+}
+
 }  // namespace osvp

@@ -17,4 +17,7 @@ namespace osvp {
 // The cost of `columns` when they are a feasible selection of `model`, else nullopt.
 std::optional<double> cost_if_feasible(const Instance& model, std::span<const ColumnIndex> columns);
 
+// The sum of the costs of `columns` (indices in range; feasibility is not checked), in their order.
+double selection_cost(const Instance& model, std::span<const ColumnIndex> columns);
+
 }  // namespace osvp

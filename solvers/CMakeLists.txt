@@ -16,6 +16,7 @@ add_library(osvp_solvers STATIC
   exact/node_search_heuristics.cpp
   exact/orbital_branching.cpp
   exact/pseudocosts.cpp
+  exact/region_fold.cpp
   exact/row_independence_proof.cpp
   exact/search_outcome.cpp
   exact/search_statistics.cpp

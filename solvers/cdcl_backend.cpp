@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "instances/base/deadline.hpp"
+#include "instances/selection_check.hpp"
 #include "solvers/cover_moves.hpp"
 #include "solvers/cover_state.hpp"
 #include "solvers/exact/search_outcome.hpp"
@@ -156,12 +157,6 @@ std::vector<ColumnIndex> without_redundant(const Instance& model,
   return out;
 }
 
-double cost_of(const Instance& model, const std::vector<ColumnIndex>& columns) {
-  double sum = 0.0;
-  for (ColumnIndex j : columns) sum += model.cost[j];
-  return sum;
-}
-
 bool has_equal_costs(const Instance& model) {
   return std::adjacent_find(model.cost.begin(), model.cost.end(), std::not_equal_to<>()) ==
          model.cost.end();
@@ -191,7 +186,7 @@ void minimize(Formula& formula, const Instance& model, const Deadline& clock,
       return;
     }
     outcome.columns = without_redundant(model, formula.selection());
-    outcome.objective = cost_of(model, outcome.columns);
+    outcome.objective = selection_cost(model, outcome.columns);
   }
 }
 
@@ -233,7 +228,7 @@ Solution CdclBackend::solve(const Instance& model, const SolverOptions& options)
   } else {
     outcome.has_selection = true;
     outcome.columns = without_redundant(model, formula.selection());
-    outcome.objective = cost_of(model, outcome.columns);
+    outcome.objective = selection_cost(model, outcome.columns);
     if (options.stop_at_first_solution)
       outcome.unfinished = why_unfinished(clock, options, true);
     else if (!has_equal_costs(model) || model.num_columns() == 0)

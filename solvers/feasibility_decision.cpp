@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "instances/base/deadline.hpp"
+#include "instances/selection_check.hpp"
 #include "solvers/cdcl_backend.hpp"
 #include "solvers/exact/node_search.hpp"
 #include "solvers/exact/search_outcome.hpp"
@@ -24,8 +25,7 @@ bool search_round(const Instance& model, const SolverOptions& options, const Dea
   first.stop_at_first_solution = true;
   first.time_limit_seconds = clock.remaining();
   const SearchResult r =
-      NodeSearch(model, first, NodeSearchStart{.node_limit = round_budget(kDecisionNodes, round)})
-          .run();
+      NodeSearch(model, first, stopping_after(round_budget(kDecisionNodes, round))).run();
   if (has_solution(r.solution.status)) {
     outcome.has_selection = true;
     outcome.columns = r.solution.columns;
@@ -38,12 +38,6 @@ bool search_round(const Instance& model, const SolverOptions& options, const Dea
     return true;
   }
   return false;
-}
-
-double cost_of(const Instance& model, const std::vector<ColumnIndex>& columns) {
-  double sum = 0.0;
-  for (ColumnIndex j : columns) sum += model.cost[j];
-  return sum;
 }
 
 }  // namespace
@@ -61,7 +55,7 @@ Solution FeasibilityDecider::solve(const Instance& model, const SolverOptions& o
       if (a == CdclDecision::Answer::kFeasible) {
         outcome.has_selection = true;
         outcome.columns = cdcl.selection();
-        outcome.objective = cost_of(model, outcome.columns);
+        outcome.objective = selection_cost(model, outcome.columns);
       } else {
         outcome.closed = true;
         outcome.infeasible = kCdclProvedInfeasible;

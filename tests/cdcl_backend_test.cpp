@@ -60,34 +60,39 @@ TEST(Cdcl, MatchesBruteForceOnRandomUnicostMultiCoverWithConflicts) {
   EXPECT_GT(optimal, 50);
 }
 
-// The beta search's question: feasible or not. Unequal costs: a checked selection, "feasible"
-// (the back end does not minimize them), exactly when branch-and-bound finds the model feasible.
-TEST(Cdcl, FeasibilityDecisionsAgreeWithBranchAndBound) {
-  CdclBackend cdcl;
+// The beta search's question, feasible or not, on 40 models with unequal costs (half of them
+// infeasible): `decider` says "infeasible" exactly when branch-and-bound does, and otherwise
+// gives a checked selection, "feasible" (not minimized), no cheaper than the optimum.
+void expect_decisions_agree_with_branch_and_bound(Backend& decider) {
   BranchAndBoundBackend exact;
   int feasible = 0, infeasible = 0;
+  SolverOptions decide;
+  decide.stop_at_first_solution = true;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const Instance in = testing::random_instance(3000 + seed, {.rows = 150,
                                                                .columns = 30,
                                                                .density = 0.3,
                                                                .max_demand = seed % 2 ? 2 : 3,
                                                                .conflicts = seed % 2 ? 8 : 40});
-    SolverOptions decide;
-    decide.stop_at_first_solution = true;
-    const Solution a = solve_checked(cdcl, in, decide);
+    const Solution a = solve_checked(decider, in, decide);
     const Solution b = solve_checked(exact, in, {});
     if (b.status == SolveStatus::kInfeasible) {
-      EXPECT_EQ(a.status, SolveStatus::kInfeasible) << "seed " << seed;
+      EXPECT_EQ(a.status, SolveStatus::kInfeasible) << decider.name() << " seed " << seed;
       ++infeasible;
     } else {
       ASSERT_EQ(b.status, SolveStatus::kOptimal) << "seed " << seed;
-      EXPECT_EQ(a.status, SolveStatus::kFeasible) << "seed " << seed;
-      EXPECT_GE(a.objective, b.objective) << "seed " << seed;
+      EXPECT_EQ(a.status, SolveStatus::kFeasible) << decider.name() << " seed " << seed;
+      EXPECT_GE(a.objective, b.objective) << decider.name() << " seed " << seed;
       ++feasible;
     }
   }
   EXPECT_GE(feasible, 5);
   EXPECT_GE(infeasible, 5);
+}
+
+TEST(Cdcl, FeasibilityDecisionsAgreeWithBranchAndBound) {
+  CdclBackend cdcl;
+  expect_decisions_agree_with_branch_and_bound(cdcl);
 }
 
 // tests/data/small-multicover.osvp: its costs are not all equal, so the selection is feasible and
@@ -137,28 +142,9 @@ TEST(Cdcl, TimeLimitAndInterruptGiveUnknown) {
 // feasible, and both halves get to decide.
 TEST(FeasibilityDecider, AgreesWithBranchAndBoundAndUsesBothHalves) {
   FeasibilityDecider decider;
-  BranchAndBoundBackend exact;
-  int feasible = 0, infeasible = 0;
+  expect_decisions_agree_with_branch_and_bound(decider);
   SolverOptions decide;
   decide.stop_at_first_solution = true;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    const Instance in = testing::random_instance(3000 + seed, {.rows = 150,
-                                                               .columns = 30,
-                                                               .density = 0.3,
-                                                               .max_demand = seed % 2 ? 2 : 3,
-                                                               .conflicts = seed % 2 ? 8 : 40});
-    const Solution a = solve_checked(decider, in, decide);
-    const Solution b = solve_checked(exact, in, {});
-    if (b.status == SolveStatus::kInfeasible) {
-      EXPECT_EQ(a.status, SolveStatus::kInfeasible) << "seed " << seed;
-      ++infeasible;
-    } else {
-      EXPECT_EQ(a.status, SolveStatus::kFeasible) << "seed " << seed;
-      ++feasible;
-    }
-  }
-  EXPECT_GE(feasible, 5);
-  EXPECT_GE(infeasible, 5);
   // 13 pigeons in 12 holes: CDCL alone does not finish in a second (TimeLimitAndInterrupt...
   // above), the LP bound of branch-and-bound proves it at once (13 pigeons > 12 hole cliques).
   const Solution p = solve_checked(decider, pigeonhole(13, 12), decide);

@@ -44,8 +44,7 @@ TEST(SplitRegions, SameOptimaAsOneThread) {
     // A closed split reports the optimum as its bound; one tree reports its least leaf bound.
     EXPECT_LE(b.lower_bound, b.objective) << "seed " << seed;
     EXPECT_GT(b.lower_bound, b.objective - 1.0) << "seed " << seed;
-    const SearchResult first =
-        NodeSearch(in, one, NodeSearchStart{.node_limit = kSplitAfterNodes}).run();
+    const SearchResult first = NodeSearch(in, one, stopping_after(kSplitAfterNodes)).run();
     EXPECT_FALSE(first.open_nodes.empty()) << "seed " << seed << ": the tree should be split";
   }
 }
@@ -77,8 +76,7 @@ TEST(SplitRegions, MatchesCbcWhenSplitAtTheRoot) {
         EXPECT_EQ(cost_if_feasible(in, s.columns), s.objective) << what;
       }
       infeasible += s.status == SolveStatus::kInfeasible;
-      split +=
-          NodeSearch(in, {}, NodeSearchStart{.node_limit = 1}).run().open_nodes.empty() ? 0 : 1;
+      split += NodeSearch(in, {}, stopping_after(1)).run().open_nodes.empty() ? 0 : 1;
     }
   }
   EXPECT_GE(split, 5) << "the sample should have trees of more than one node";
@@ -107,7 +105,7 @@ TEST(SplitRegions, SameResultForAnyThreadCountAboveOne) {
 TEST(SplitRegions, OpenNodesAreDistinctRegionsWithTheFixedColumns) {
   const Instance in = split_instance(1);
   ASSERT_FALSE(in.fixed_columns.empty());
-  const SearchResult r = NodeSearch(in, {}, NodeSearchStart{.node_limit = 8}).run();
+  const SearchResult r = NodeSearch(in, {}, stopping_after(8)).run();
   ASSERT_GE(r.open_nodes.size(), 2u);
   EXPECT_EQ(r.solution.status, SolveStatus::kFeasible);
   const auto same = [](const Fixing& x, const Fixing& y) {

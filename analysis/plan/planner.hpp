@@ -67,7 +67,7 @@ struct PlanOptions {
   BetaSearchMode beta_search = BetaSearchMode::kPaperGrid;
   bool optimal_probes = false;  // see BetaSearchOptions
   BetaProbeOrder beta_probe_order = BetaProbeOrder::kCarry;
-  bool speculative_final = true;             // see BetaSearchOptions
+  bool speculative_final = true;                  // see BetaSearchOptions
   BetaDecider decider = BetaDecider::kAlternate;  // see BetaSearchOptions
   // Solver.
   std::string solver = "exact";

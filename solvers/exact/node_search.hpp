@@ -61,6 +61,13 @@ struct NodeSearchStart {
   bool root_heuristics = true;
 };
 
+// A search of the whole model stopped after `nodes` nodes.
+inline NodeSearchStart stopping_after(std::int64_t nodes) {
+  NodeSearchStart start;
+  start.node_limit = nodes;
+  return start;
+}
+
 class NodeSearch {
  public:
   // `root_fixings`: columns fixed at the root (a region of the orbital branching).

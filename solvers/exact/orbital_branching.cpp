@@ -4,8 +4,12 @@
 #include <limits>
 #include <optional>
 
+#include "instances/selection_check.hpp"
+#include "solvers/cover_state.hpp"
 #include "solvers/exact/node_search.hpp"
+#include "solvers/exact/region_fold.hpp"
 #include "solvers/exact/search_outcome.hpp"
+#include "solvers/greedy.hpp"
 #include "solvers/symmetry.hpp"
 
 namespace osvp {
@@ -115,38 +119,36 @@ OrbitalChain orbital_chain(const Instance& model, const Deadline& clock) {
 
 namespace {
 
-// The regions' incumbent and what their solves proved so far.
-struct RegionsState {
-  SearchOutcome outcome;  // has_selection, columns, objective: the incumbent
-  bool closed = true;
-  double bound = std::numeric_limits<double>::infinity();
-  std::string message;  // the first reason a region (or the loop) stopped
-  SearchStatistics statistics;
-};
+// An incumbent before any region, so that a time limit still returns one: the caller's start
+// solution when it is feasible, else greedy.
+void start_incumbent(const Instance& model, const SolverOptions& options, const Deadline& clock,
+                     SearchOutcome& incumbent) {
+  if (options.initial_solution) {
+    if (const std::optional<double> cost = cost_if_feasible(model, *options.initial_solution)) {
+      incumbent.columns = *options.initial_solution;
+      std::sort(incumbent.columns.begin(), incumbent.columns.end());
+      incumbent.objective = *cost;
+      incumbent.has_selection = true;
+      return;
+    }
+  }
+  CoverState state(model);
+  const GreedyResult g = complete_greedily(state, &clock);
+  if (g.feasible) {
+    incumbent.columns = g.columns;
+    incumbent.objective = g.cost;
+    incumbent.has_selection = true;
+  }
+}
 
-// Solves one region from the incumbent and folds its result into `state`.
+// Solves one region from the incumbent and folds its result into `fold`.
 void solve_region(const Instance& model, const SolverOptions& options, const OrbitalRegion& region,
-                  const Deadline& clock, RegionsState& state) {
-  SearchOutcome& best = state.outcome;
+                  const Deadline& clock, RegionFold& fold) {
   SolverOptions sub = options;
   sub.time_limit_seconds = clock.remaining();
-  if (best.has_selection) sub.initial_solution = best.columns;
+  if (fold.incumbent.has_selection) sub.initial_solution = fold.incumbent.columns;
   const double offset = clock.elapsed();
-  const SearchResult result = NodeSearch(model, sub, region.fixings).run();
-  const Solution& r = result.solution;
-  const bool region_closed =
-      r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible;
-  state.closed = state.closed && region_closed;
-  if (!region_closed && state.message.empty()) state.message = r.message;
-  if (r.status != SolveStatus::kInfeasible) state.bound = std::min(state.bound, r.lower_bound);
-  const bool improved =
-      has_solution(r.status) && (!best.has_selection || r.objective < best.objective);
-  add_region(state.statistics, result.statistics, offset, best.has_selection, improved);
-  if (improved) {
-    best.columns = r.columns;
-    best.objective = r.objective;
-    best.has_selection = true;
-  }
+  fold.add(NodeSearch(model, sub, region.fixings).run(), offset);
 }
 
 }  // namespace
@@ -156,33 +158,21 @@ RegionsResult solve_orbital_regions(const Instance& model, const SolverOptions& 
   SolverOptions whole = options;
   whole.time_limit_seconds = kWholeLpTimeShare * clock.remaining();
   const double everywhere = root_lp_bound(model, whole);
-  RegionsState state;
-  start_incumbent(model, options, clock, state.outcome);
+  RegionFold fold;
+  start_incumbent(model, options, clock, fold.incumbent);
   for (const OrbitalRegion& region : chain.regions) {
-    if (clock.expired() || (options.stop_at_first_solution && state.outcome.has_selection)) {
-      state.closed = false;
-      state.bound = std::min(state.bound, everywhere);
-      if (state.message.empty()) state.message = why_unfinished(clock, options, true);
+    if (clock.expired() || (options.stop_at_first_solution && fold.incumbent.has_selection)) {
+      fold.add_unsearched(everywhere, why_unfinished(clock, options, true));
       break;
     }
-    solve_region(model, options, region, clock, state);
+    solve_region(model, options, region, clock, fold);
   }
-  SearchOutcome& outcome = state.outcome;
-  outcome.closed = state.closed;
-  // Closed with a selection: every region's optimum is at least the incumbent's cost.
-  outcome.bound = state.closed && outcome.has_selection ? outcome.objective : state.bound;
-  outcome.unfinished =
-      outcome.has_selection ? state.message : why_unfinished(clock, options, false);
-  outcome.infeasible = kProvedInfeasible;
+  SearchResult whole_result = std::move(fold).finish(options, clock);
   RegionsResult result;
-  result.solution = solution_from(std::move(outcome));
-  result.solution.backend = "exact";
-  result.solution.seed = options.seed;
-  result.statistics = state.statistics;
+  result.solution = std::move(whole_result.solution);
+  result.statistics = whole_result.statistics;
   result.statistics.root_bound = everywhere;
   result.statistics.max_depth += chain.statistics.orbital_levels;
-  result.statistics.time_to_proof = state.closed ? clock.elapsed() : -1.0;
-  result.solution.seconds = clock.elapsed();
   return result;
 }
 

@@ -3,11 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
-
-#include "instances/selection_check.hpp"
-#include "solvers/cover_state.hpp"
-#include "solvers/greedy.hpp"
 
 namespace osvp {
 
@@ -40,26 +35,6 @@ std::string why_unfinished(const Deadline& clock, const SolverOptions& options,
   return clock.interrupted()              ? "interrupted"
          : options.stop_at_first_solution ? "stopped at the first solution"
                                           : "time limit reached";
-}
-
-void start_incumbent(const Instance& model, const SolverOptions& options, const Deadline& clock,
-                     SearchOutcome& incumbent) {
-  if (options.initial_solution) {
-    if (const std::optional<double> cost = cost_if_feasible(model, *options.initial_solution)) {
-      incumbent.columns = *options.initial_solution;
-      std::sort(incumbent.columns.begin(), incumbent.columns.end());
-      incumbent.objective = *cost;
-      incumbent.has_selection = true;
-      return;
-    }
-  }
-  CoverState state(model);
-  const GreedyResult g = complete_greedily(state, &clock);
-  if (g.feasible) {
-    incumbent.columns = g.columns;
-    incumbent.objective = g.cost;
-    incumbent.has_selection = true;
-  }
 }
 
 }  // namespace osvp

@@ -37,12 +37,6 @@ Solution solution_from(SearchOutcome outcome);
 // Why a search ended before closing its tree, with or without a selection in hand.
 std::string why_unfinished(const Deadline& clock, const SolverOptions& options, bool has_selection);
 
-// An incumbent before a search of regions (orbital branching, split regions), so that a time
-// limit still returns one: the caller's start solution when it is feasible, else greedy's (sets
-// has_selection, columns sorted, objective; leaves `incumbent` alone when neither is found).
-void start_incumbent(const Instance& model, const SolverOptions& options, const Deadline& clock,
-                     SearchOutcome& incumbent);
-
 inline constexpr const char* kProvedInfeasible =
     "branch-and-bound proved that no selection satisfies the model";
 

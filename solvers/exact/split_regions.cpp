@@ -5,6 +5,7 @@
 #include <limits>
 #include <thread>
 
+#include "solvers/exact/region_fold.hpp"
 #include "solvers/exact/search_outcome.hpp"
 
 namespace osvp {
@@ -33,9 +34,10 @@ void work(const Regions& regions, std::atomic<std::size_t>& next, std::vector<Re
     SolverOptions sub = regions.options;
     sub.time_limit_seconds = regions.clock.remaining();
     runs[t].offset = regions.clock.elapsed();
-    NodeSearchStart start{.root_fixings = regions.fixings[t],
-                          .pseudocosts = &regions.pseudocosts,
-                          .root_heuristics = false};
+    NodeSearchStart start;
+    start.root_fixings = regions.fixings[t];
+    start.pseudocosts = &regions.pseudocosts;
+    start.root_heuristics = false;
     runs[t].result = NodeSearch(regions.model, sub, std::move(start)).run();
     runs[t].ran = true;
   }
@@ -53,45 +55,25 @@ std::vector<RegionRun> run_regions(const Regions& regions, std::int32_t threads)
   return runs;
 }
 
-// Folds the regions into phase 1's result, in region order (header).
+// Folds the regions into phase 1's result, in region order (header). Phase 1's bound already
+// covers the regions left unsearched.
 SearchResult combine(SearchResult first, const std::vector<RegionRun>& runs,
                      const SolverOptions& options, const Deadline& clock) {
+  RegionFold fold;
   const Solution& p = first.solution;
-  SearchOutcome best{
-      .has_selection = has_solution(p.status), .columns = p.columns, .objective = p.objective};
-  bool closed = true;
-  double bound = p.lower_bound;
-  std::string message;
-  SearchStatistics statistics = first.statistics;
+  fold.incumbent.has_selection = has_solution(p.status);
+  fold.incumbent.columns = p.columns;
+  fold.incumbent.objective = p.objective;
+  fold.bound = p.lower_bound;
+  fold.statistics = first.statistics;
   for (const RegionRun& run : runs) {
-    const Solution& r = run.result.solution;
-    const bool region_closed =
-        run.ran && (r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible);
-    closed = closed && region_closed;
-    if (!region_closed && message.empty())
-      message = run.ran ? r.message : why_unfinished(clock, options, best.has_selection);
-    if (run.ran && r.status != SolveStatus::kInfeasible) bound = std::min(bound, r.lower_bound);
-    const bool improved =
-        has_solution(r.status) && (!best.has_selection || r.objective < best.objective);
-    add_region(statistics, run.result.statistics, run.offset, best.has_selection, improved);
-    if (improved) {
-      best.columns = r.columns;
-      best.objective = r.objective;
-      best.has_selection = true;
-    }
+    if (run.ran)
+      fold.add(run.result, run.offset);
+    else
+      fold.add_unsearched(std::numeric_limits<double>::infinity(),
+                          why_unfinished(clock, options, fold.incumbent.has_selection));
   }
-  best.closed = closed;
-  best.bound = closed && best.has_selection ? best.objective : bound;
-  best.unfinished = best.has_selection ? message : why_unfinished(clock, options, false);
-  best.infeasible = kProvedInfeasible;
-  SearchResult out;
-  out.solution = solution_from(std::move(best));
-  out.solution.backend = "exact";
-  out.solution.seed = options.seed;
-  out.statistics = statistics;
-  out.statistics.time_to_proof = closed ? clock.elapsed() : -1.0;
-  out.solution.seconds = clock.elapsed();
-  return out;
+  return std::move(fold).finish(options, clock);
 }
 
 }  // namespace
@@ -100,7 +82,7 @@ SearchResult search_split(const Instance& model, const SolverOptions& options,
                           const Deadline& clock, std::int64_t first_nodes) {
   SolverOptions first_options = options;
   first_options.time_limit_seconds = clock.remaining();
-  NodeSearch first(model, first_options, NodeSearchStart{.node_limit = first_nodes});
+  NodeSearch first(model, first_options, stopping_after(first_nodes));
   SearchResult result = first.run();
   if (result.open_nodes.empty()) return result;
   Regions regions{.model = model,
